@@ -1,0 +1,306 @@
+//! The TOML files as written by users: lineage, genome and regions.
+//!
+//! These types mirror the files one to one and reject unknown fields; they
+//! carry spans so that [`super::load`] can name the line and column of every
+//! problem. Nothing here is validated yet.
+
+use std::collections::BTreeMap;
+
+use serde::Deserialize;
+use toml::Spanned;
+
+/// A name with its position in the file.
+pub type Name = Spanned<String>;
+
+/// `lineage.toml`.
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct LineageFile {
+    /// `[lineage]`: name, seed, genome.
+    pub lineage: Header,
+    /// `[dominance]`: how shape alleles combine.
+    #[serde(default)]
+    pub dominance: Dominance,
+    /// `[mesh]`: expression settings.
+    #[serde(default)]
+    pub mesh: Mesh,
+    /// `[palette]`: colour palettes overriding the genome's, per trait.
+    #[serde(default)]
+    pub palette: BTreeMap<Name, Spanned<Vec<Spanned<String>>>>,
+    /// `[materials]`: material names per colour trait, overriding the genome's.
+    #[serde(default)]
+    pub materials: BTreeMap<Name, Vec<String>>,
+    /// `[region.<gene>]`: influence zones written inline.
+    #[serde(default)]
+    pub region: BTreeMap<Name, Spanned<Region>>,
+    /// `[[founder]]`.
+    #[serde(default)]
+    pub founder: Vec<Spanned<Founder>>,
+    /// `[[couple]]`.
+    #[serde(default)]
+    pub couple: Vec<Spanned<Couple>>,
+}
+
+/// `[lineage]`.
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Header {
+    /// Lineage name (manifest, output folder).
+    pub name: Name,
+    /// The seed all draws derive from (0 ..= 2^63-1).
+    pub seed: Spanned<i64>,
+    /// `"default"` or a path to a genome TOML, relative to this file.
+    pub genome: Option<Name>,
+    /// Overrides the genome's crossover model.
+    pub crossover: Option<Spanned<Crossover>>,
+    /// Meioses per parent and couple that fill the gamete pools.
+    pub meioses_per_parent: Option<Spanned<i64>>,
+}
+
+/// Crossover model names.
+#[derive(Clone, Copy, Debug, Deserialize, PartialEq, Eq)]
+#[serde(rename_all = "lowercase")]
+pub enum Crossover {
+    /// The paper's model.
+    Uniform,
+    /// Centimorgan map with Haldane recombination.
+    Map,
+}
+
+/// Dominance mode names.
+#[derive(Clone, Copy, Debug, Deserialize, PartialEq, Eq)]
+#[serde(rename_all = "lowercase")]
+pub enum Mode {
+    /// Dominant allele expressed.
+    Complete,
+    /// Weighted mean.
+    Incomplete,
+}
+
+/// `[dominance]`.
+#[derive(Debug, Default, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Dominance {
+    /// Mode for every shape gene (default `complete`).
+    pub mode: Option<Mode>,
+    /// Range from which unspecified incomplete-dominance weights are drawn.
+    pub weight_range: Option<Spanned<[f64; 2]>>,
+    /// Per-gene mode overrides.
+    #[serde(default)]
+    pub genes: BTreeMap<Name, Mode>,
+}
+
+/// How shapes are expressed.
+#[derive(Clone, Copy, Debug, Deserialize, PartialEq, Eq, Default)]
+#[serde(rename_all = "lowercase")]
+pub enum Expression {
+    /// Region displacement fields (default).
+    #[default]
+    Region,
+    /// The paper's Figure 10: landmark displacement with linear falloff.
+    Landmark,
+}
+
+/// How normals are produced.
+#[derive(Clone, Copy, Debug, Deserialize, PartialEq, Eq, Default)]
+#[serde(rename_all = "lowercase")]
+pub enum Normals {
+    /// Blend the founders' normals with the same weights as positions.
+    #[default]
+    Blend,
+    /// Recompute area-weighted normals, welded across UV seams.
+    Recompute,
+}
+
+/// `[mesh]`.
+#[derive(Debug, Default, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Mesh {
+    /// Expression model.
+    #[serde(default)]
+    pub expression: Expression,
+    /// Normal model.
+    #[serde(default)]
+    pub normals: Normals,
+    /// A regions TOML, relative to the lineage file.
+    pub regions: Option<Name>,
+    /// A female average mesh (else the mean of the female founders).
+    pub female_average: Option<Name>,
+    /// A male average mesh (else the mean of the male founders).
+    pub male_average: Option<Name>,
+}
+
+/// `[region.<gene>]`: exactly one of `landmarks`, `weights`, `rest`.
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Region {
+    /// Anthropometric points with a spherical influence.
+    pub landmarks: Option<Vec<Spanned<Landmark>>>,
+    /// Influence radius of the landmarks, in the mesh's units.
+    pub radius: Option<Spanned<f64>>,
+    /// A JSON file with one weight per vertex.
+    pub weights: Option<Name>,
+    /// Takes whatever weight the other genes leave.
+    pub rest: Option<bool>,
+}
+
+/// One landmark: `vertex` or `position`.
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Landmark {
+    /// Anthropometric name (documentation and messages).
+    pub name: Option<String>,
+    /// Vertex index in the concatenated primitives.
+    pub vertex: Option<Spanned<i64>>,
+    /// A position in the GLB's coordinates, snapped to the nearest vertex.
+    pub position: Option<[f64; 3]>,
+    /// Overrides the region's radius.
+    pub radius: Option<Spanned<f64>>,
+}
+
+/// A regions TOML: `[region.<gene>]` tables only.
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct RegionsFile {
+    /// The regions.
+    #[serde(default)]
+    pub region: BTreeMap<Name, Spanned<Region>>,
+}
+
+/// `female` / `male`.
+#[derive(Clone, Copy, Debug, Deserialize, PartialEq, Eq)]
+#[serde(rename_all = "lowercase")]
+pub enum Sex {
+    /// XX.
+    Female,
+    /// XY.
+    Male,
+}
+
+/// `[[founder]]`.
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Founder {
+    /// Unique id.
+    pub id: Name,
+    /// Sex.
+    pub sex: Spanned<Sex>,
+    /// GLB path, relative to the lineage file.
+    pub mesh: Option<Name>,
+    /// Colour alleles per colour gene, `[paternal, maternal]`.
+    #[serde(default, alias = "color")]
+    pub colour: BTreeMap<Name, Spanned<Vec<String>>>,
+    /// Shape genes where this founder's allele is dominant.
+    #[serde(default)]
+    pub dominant: Vec<Name>,
+    /// Shape genes where this founder's allele is recessive.
+    #[serde(default)]
+    pub recessive: Vec<Name>,
+    /// Incomplete-dominance weights of this founder's alleles.
+    #[serde(default)]
+    pub weights: BTreeMap<Name, Spanned<f64>>,
+    /// Shape genes whose second allele comes from another founder's mesh.
+    #[serde(default)]
+    pub carries: BTreeMap<Name, Name>,
+}
+
+/// `[[couple]]`.
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Couple {
+    /// Father's id.
+    pub father: Name,
+    /// Mother's id.
+    pub mother: Name,
+    /// The children.
+    #[serde(default)]
+    pub children: Vec<Spanned<Child>>,
+}
+
+/// One child of a couple.
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Child {
+    /// Unique id.
+    pub id: Name,
+    /// Requested sex (met by redrawing the fecundation).
+    pub sex: Option<Spanned<Sex>>,
+}
+
+/// A genome TOML.
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct GenomeFile {
+    /// Crossover model (default `uniform`).
+    pub crossover: Option<Crossover>,
+    /// Every gene, by name.
+    pub gene: BTreeMap<Name, Spanned<GeneDef>>,
+    /// Chromosome pairs in order.
+    pub chromosome: Vec<Spanned<ChromosomeDef>>,
+    /// Colour traits.
+    #[serde(default, rename = "trait")]
+    pub traits: BTreeMap<Name, Spanned<TraitDef>>,
+}
+
+/// Gene kinds.
+#[derive(Clone, Copy, Debug, Deserialize, PartialEq, Eq)]
+#[serde(rename_all = "lowercase")]
+pub enum Kind {
+    /// Mesh deformation.
+    Shape,
+    /// Dominant/recessive symbol.
+    #[serde(alias = "color")]
+    Colour,
+    /// X/Y.
+    Sex,
+}
+
+/// `[gene.<name>]`.
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct GeneDef {
+    /// The kind.
+    pub kind: Kind,
+    /// Colour: dominant symbol.
+    pub dominant: Option<String>,
+    /// Colour: recessive symbol.
+    pub recessive: Option<String>,
+}
+
+/// `[[chromosome]]`.
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct ChromosomeDef {
+    /// Name.
+    pub name: Name,
+    /// Genes in locus order.
+    pub genes: Vec<Name>,
+    /// Positions in centimorgans, one per gene, non-decreasing.
+    pub positions_cm: Option<Spanned<Vec<f64>>>,
+    /// Map length in centimorgans (default: 100, or the last position).
+    pub length_cm: Option<Spanned<f64>>,
+}
+
+/// Colour trait rules.
+#[derive(Clone, Copy, Debug, Deserialize, PartialEq, Eq)]
+#[serde(rename_all = "snake_case")]
+pub enum Rule {
+    /// Count of dominant alleles.
+    Additive,
+    /// Any dominant allele wins.
+    AnyDominant,
+}
+
+/// `[trait.<name>]`.
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct TraitDef {
+    /// Its colour genes.
+    pub genes: Vec<Name>,
+    /// Expression rule (default `additive`).
+    pub rule: Option<Rule>,
+    /// `#rrggbb` colours.
+    pub palette: Spanned<Vec<Spanned<String>>>,
+    /// Materials it colours (default: the trait's name).
+    pub materials: Option<Vec<String>>,
+}

@@ -1,0 +1,139 @@
+//! How genotypes and phenotypes are named in every output.
+//!
+//! The manifest, `kindred cross --json` and `kindred inspect` all describe
+//! individuals the same way: shape alleles by the founder they come from,
+//! colour alleles by their symbols, sex alleles `X`/`Y`; a shape gene's
+//! phenotype as the weight of each expressed allele, a colour trait's as its
+//! count of dominant alleles and its colour. This module is that one place.
+
+use serde_json::{Map, Value, json};
+
+use crate::genetics::expression::{Phenotype, ShapeExpression, phenotype};
+use crate::genetics::{GeneKind, Genotype, Homolog};
+use crate::lineage::Lineage;
+
+/// `{gene: [paternal, maternal]}`.
+pub fn genotype_json(lineage: &Lineage, genotype: &Genotype) -> Map<String, Value> {
+    lineage
+        .genome
+        .genes
+        .iter()
+        .enumerate()
+        .map(|(g, gene)| {
+            let [p, m] = genotype.pair(g);
+            (
+                gene.name.clone(),
+                json!([lineage.alleles.label(p), lineage.alleles.label(m)]),
+            )
+        })
+        .collect()
+}
+
+/// Expresses a genotype with the lineage's dominance modes.
+pub fn express(lineage: &Lineage, genotype: &Genotype) -> Phenotype {
+    phenotype(
+        &lineage.genome,
+        &lineage.alleles,
+        &lineage.dominance,
+        genotype,
+    )
+}
+
+/// `{shape gene: {allele: weight}, trait: {dominant_alleles, color}}`.
+pub fn phenotype_json(lineage: &Lineage, phenotype: &Phenotype) -> Map<String, Value> {
+    let mut out = Map::new();
+    for (g, expression) in &phenotype.shapes {
+        let weights: Map<String, Value> = expression
+            .by_allele()
+            .into_iter()
+            .filter(|&(_, w)| w > 0.0)
+            .map(|(a, w)| (lineage.alleles.label(a).to_string(), json!(round(w))))
+            .collect();
+        out.insert(
+            lineage.genome.genes[*g].name.clone(),
+            Value::Object(weights),
+        );
+    }
+    for (t, colour) in lineage.genome.traits.iter().zip(&phenotype.colours) {
+        out.insert(
+            t.name.clone(),
+            json!({"dominant_alleles": colour.dominant_alleles, "color": colour.hex()}),
+        );
+    }
+    out
+}
+
+/// Rounds a weight to 6 decimals so that outputs are stable and readable.
+fn round(w: f64) -> f64 {
+    (w * 1e6).round() / 1e6
+}
+
+/// An unordered genotype key for tables: `Aa`, `XY`, `ama/kofi`.
+pub fn genotype_key(lineage: &Lineage, gene: usize, genotype: &Genotype) -> String {
+    let [p, m] = genotype.pair(gene);
+    let (a, b) = (lineage.alleles.label(p), lineage.alleles.label(m));
+    match &lineage.genome.genes[gene].kind {
+        GeneKind::Colour { .. } => {
+            // Dominant first, as geneticists write it.
+            let (a, b) = if lineage.alleles.is_dominant(m) && !lineage.alleles.is_dominant(p) {
+                (b, a)
+            } else {
+                (a, b)
+            };
+            format!("{a}{b}")
+        }
+        GeneKind::Sex => {
+            let (a, b) = if a == "Y" { (b, a) } else { (a, b) };
+            format!("{a}{b}")
+        }
+        GeneKind::Shape => {
+            let (a, b) = if a <= b { (a, b) } else { (b, a) };
+            format!("{a}/{b}")
+        }
+    }
+}
+
+/// A shape gene's expression for tables: `ama`, `ama+kofi`, `ama 0.67 + kofi 0.33`.
+pub fn shape_key(lineage: &Lineage, expression: &ShapeExpression) -> String {
+    let mut terms: Vec<(String, f64)> = expression
+        .by_allele()
+        .into_iter()
+        .filter(|&(_, w)| w > 0.0)
+        .map(|(a, w)| (lineage.alleles.label(a).to_string(), w))
+        .collect();
+    terms.sort_by(|a, b| a.0.cmp(&b.0));
+    match terms.as_slice() {
+        [(a, _)] => a.clone(),
+        [(a, wa), (b, wb)] if (wa - wb).abs() < 1e-9 => format!("{a}+{b}"),
+        _ => terms
+            .iter()
+            .map(|(a, w)| format!("{a} {w:.2}"))
+            .collect::<Vec<_>>()
+            .join(" + "),
+    }
+}
+
+/// Where an allele came from: the chain of ancestors it was copied through,
+/// from the person's parent up to the founder that holds it.
+pub fn allele_path(
+    lineage: &Lineage,
+    genotypes: &[Genotype],
+    person: usize,
+    gene: usize,
+    side: Homolog,
+) -> Vec<usize> {
+    let mut chain = Vec::new();
+    let mut at = person;
+    let mut slot = side;
+    while let Some((father, mother)) = lineage.pedigree.parents_of(at) {
+        let from = genotypes[at].origin(&lineage.genome, gene, slot);
+        at = if slot == Homolog::Paternal {
+            father
+        } else {
+            mother
+        };
+        chain.push(at);
+        slot = from;
+    }
+    chain
+}

@@ -1,0 +1,133 @@
+//! The alleles present in a lineage and their dominance.
+//!
+//! Alleles are interned once per lineage: a shape allele is identified by its
+//! gene and the founder whose mesh it comes from, a colour allele by its gene
+//! and symbol, a sex allele by `X`/`Y`. Genotypes then hold small
+//! [`AlleleId`]s.
+
+use super::genome::GeneIndex;
+
+/// Index into an [`AlleleTable`].
+pub type AlleleId = u16;
+
+/// How a shape gene's two alleles combine.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum DominanceMode {
+    /// The dominant allele is expressed; equal status gives the mean.
+    Complete,
+    /// The weighted mean of both alleles.
+    Incomplete,
+}
+
+/// What an allele is.
+#[derive(Clone, Debug, PartialEq)]
+pub enum AlleleKind {
+    /// A deformation taken from a founder's mesh.
+    Shape {
+        /// Index (in the pedigree) of the founder whose mesh it comes from.
+        source: usize,
+        /// Dominant in [`DominanceMode::Complete`].
+        dominant: bool,
+        /// Weight in [`DominanceMode::Incomplete`] (> 0).
+        weight: f64,
+    },
+    /// A colour symbol.
+    Colour {
+        /// Whether the symbol is the gene's dominant one.
+        dominant: bool,
+    },
+    /// A sex chromosome allele.
+    Sex {
+        /// `Y` (true) or `X` (false).
+        y: bool,
+    },
+}
+
+/// One allele.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Allele {
+    /// The gene it belongs to.
+    pub gene: GeneIndex,
+    /// Its name in the manifest: the founder's id, the colour symbol, `X`/`Y`.
+    pub label: String,
+    /// What it is.
+    pub kind: AlleleKind,
+}
+
+/// Every allele of a lineage.
+#[derive(Clone, Debug, Default, PartialEq)]
+pub struct AlleleTable {
+    alleles: Vec<Allele>,
+}
+
+/// The most distinct alleles a lineage may hold.
+pub const MAX_ALLELES: usize = AlleleId::MAX as usize;
+
+impl AlleleTable {
+    /// Interns an allele, returning the existing id when an equal one is there.
+    ///
+    /// Returns `None` when the table is full ([`MAX_ALLELES`]).
+    pub fn intern(&mut self, allele: Allele) -> Option<AlleleId> {
+        if let Some(i) = self
+            .alleles
+            .iter()
+            .position(|a| a.gene == allele.gene && a.label == allele.label)
+        {
+            return AlleleId::try_from(i).ok();
+        }
+        if self.alleles.len() >= MAX_ALLELES {
+            return None;
+        }
+        self.alleles.push(allele);
+        AlleleId::try_from(self.alleles.len() - 1).ok()
+    }
+
+    /// The allele with this id.
+    pub fn get(&self, id: AlleleId) -> &Allele {
+        &self.alleles[usize::from(id)]
+    }
+
+    /// Looks an allele up by gene and label.
+    pub fn find(&self, gene: GeneIndex, label: &str) -> Option<AlleleId> {
+        self.alleles
+            .iter()
+            .position(|a| a.gene == gene && a.label == label)
+            .and_then(|i| AlleleId::try_from(i).ok())
+    }
+
+    /// Number of alleles.
+    pub fn len(&self) -> usize {
+        self.alleles.len()
+    }
+
+    /// True when empty.
+    pub fn is_empty(&self) -> bool {
+        self.alleles.is_empty()
+    }
+
+    /// All alleles with their ids.
+    pub fn iter(&self) -> impl Iterator<Item = (AlleleId, &Allele)> {
+        self.alleles
+            .iter()
+            .enumerate()
+            .map(|(i, a)| (i as AlleleId, a))
+    }
+
+    /// The manifest name of an allele.
+    pub fn label(&self, id: AlleleId) -> &str {
+        &self.get(id).label
+    }
+
+    /// Whether the allele is `Y`.
+    pub fn is_y(&self, id: AlleleId) -> bool {
+        matches!(self.get(id).kind, AlleleKind::Sex { y: true })
+    }
+
+    /// Whether the allele is dominant (colour symbol or complete-dominance shape allele).
+    pub fn is_dominant(&self, id: AlleleId) -> bool {
+        match self.get(id).kind {
+            AlleleKind::Shape { dominant, .. } | AlleleKind::Colour { dominant } => dominant,
+            AlleleKind::Sex { .. } => false,
+        }
+    }
+}

@@ -1,0 +1,177 @@
+//! Meiosis in the paper's four steps, one chromosome at a time.
+//!
+//! A chromatid is represented by a 64-bit mask over the genes of its
+//! chromosome: bit `j` set means gene `j` carries the allele of the parent's
+//! maternal homolog. So the steps are bit operations:
+//!
+//! 1. duplication: the paternal homolog gives sisters `0, 1` (all bits clear),
+//!    the maternal one sisters `2, 3` (all bits set);
+//! 2. crossover between non-sister chromatids swaps the bits under a mask;
+//! 3. metaphase I sends each homolog pair to one of two cells;
+//! 4. metaphase II sends each sister of a cell to one of two gametes.
+//!
+//! The four gametes are then written from the masks.
+
+use rand::Rng;
+
+use super::genome::{Chromosome, CrossoverModel, Genome};
+use super::{GametePool, Genotype};
+
+/// Gametes produced by one meiosis.
+pub const GAMETES_PER_MEIOSIS: usize = 4;
+
+/// Runs one meiosis of `parent` and appends its four gametes to `pool`.
+pub fn meiosis<R: Rng + ?Sized>(
+    genome: &Genome,
+    parent: &Genotype,
+    rng: &mut R,
+    pool: &mut GametePool,
+) {
+    let genes = genome.len();
+    let chromosomes = genome.chromosomes.len();
+    let paternal = parent.paternal();
+    let maternal = parent.maternal();
+    let (alleles, origins) = pool.push_blank(GAMETES_PER_MEIOSIS);
+    let mut bits = BitSource::default();
+
+    for (c, chromosome) in genome.chromosomes.iter().enumerate() {
+        let count = chromosome.genes.len();
+        let all = low_bits(count);
+        // 1. duplication.
+        let mut chromatids = [0, 0, all, all];
+        // 2. crossover.
+        match genome.crossover {
+            CrossoverModel::Uniform => uniform_crossover(&mut chromatids, count, rng, &mut bits),
+            CrossoverModel::Map => {
+                map_crossover(&mut chromatids, genome, chromosome, rng, &mut bits)
+            }
+        }
+        // 3. metaphase I: which homolog pair goes to the first cell.
+        let cells = if bits.bit(rng) {
+            [[0, 1], [2, 3]]
+        } else {
+            [[2, 3], [0, 1]]
+        };
+        // 4. metaphase II: which sister of each cell goes to its first gamete.
+        let mut order = [0usize; GAMETES_PER_MEIOSIS];
+        for (cell, pair) in cells.iter().enumerate() {
+            let flip = usize::from(bits.bit(rng));
+            order[2 * cell] = pair[flip];
+            order[2 * cell + 1] = pair[1 - flip];
+        }
+
+        for (gamete, &chromatid) in order.iter().enumerate() {
+            let mask = chromatids[chromatid];
+            origins[gamete * chromosomes + c] = mask;
+            let out = &mut alleles[gamete * genes..(gamete + 1) * genes];
+            for (bit, gene) in chromosome.genes.clone().enumerate() {
+                out[gene] = if mask >> bit & 1 == 1 {
+                    maternal[gene]
+                } else {
+                    paternal[gene]
+                };
+            }
+        }
+    }
+}
+
+/// The paper's crossover: each chromatid of the paternal pair exchanges with a
+/// distinct, randomly paired chromatid of the maternal pair; each exchange is
+/// one of the `2^(n-1)` distinct subsets (gene 0 stays, since exchanging a set
+/// or its complement yields the same two chromatids). With both pairs
+/// exchanging, every gamete's genes are independent fair draws.
+fn uniform_crossover<R: Rng + ?Sized>(
+    chromatids: &mut [u64; 4],
+    count: usize,
+    rng: &mut R,
+    bits: &mut BitSource,
+) {
+    if count < 2 {
+        return;
+    }
+    let partners = if bits.bit(rng) { [2, 3] } else { [3, 2] };
+    for (sister, partner) in [0, 1].into_iter().zip(partners) {
+        let exchanged = bits.take(rng, count - 1) << 1;
+        exchange(chromatids, sister, partner, exchanged);
+    }
+}
+
+/// The map model: chiasmata uniform along the chromosome, Poisson in number
+/// with mean `2L`, each between a random pair of non-sister chromatids, which
+/// exchange everything distal to it.
+fn map_crossover<R: Rng + ?Sized>(
+    chromatids: &mut [u64; 4],
+    genome: &Genome,
+    chromosome: &Chromosome,
+    rng: &mut R,
+    bits: &mut BitSource,
+) {
+    let chiasmata = poisson(rng, 2.0 * chromosome.length);
+    let positions = &genome.genes[chromosome.genes.clone()];
+    let all = low_bits(positions.len());
+    for _ in 0..chiasmata {
+        let at = rng.random::<f64>() * chromosome.length;
+        let proximal = positions.iter().take_while(|g| g.position <= at).count();
+        let distal = all & !low_bits(proximal);
+        let sister = usize::from(bits.bit(rng));
+        let partner = 2 + usize::from(bits.bit(rng));
+        exchange(chromatids, sister, partner, distal);
+    }
+}
+
+/// Swaps the bits under `mask` between chromatids `a` and `b`.
+fn exchange(chromatids: &mut [u64; 4], a: usize, b: usize, mask: u64) {
+    let differ = (chromatids[a] ^ chromatids[b]) & mask;
+    chromatids[a] ^= differ;
+    chromatids[b] ^= differ;
+}
+
+/// A mask of the `n` lowest bits (`n <= 64`).
+fn low_bits(n: usize) -> u64 {
+    if n >= 64 { u64::MAX } else { (1u64 << n) - 1 }
+}
+
+/// Knuth's multiplication method; means here are small (`2L`, L <= 10 Morgans).
+fn poisson<R: Rng + ?Sized>(rng: &mut R, mean: f64) -> u32 {
+    if mean <= 0.0 {
+        return 0;
+    }
+    let limit = (-mean).exp();
+    let mut product = rng.random::<f64>();
+    let mut count = 0;
+    while product > limit {
+        count += 1;
+        product *= rng.random::<f64>();
+    }
+    count
+}
+
+/// Hands out random bits from 64-bit draws, so one meiosis of the default
+/// genome costs about one draw for all its coin flips.
+#[derive(Default)]
+struct BitSource {
+    word: u64,
+    left: u32,
+}
+
+impl BitSource {
+    fn bit<R: Rng + ?Sized>(&mut self, rng: &mut R) -> bool {
+        self.take(rng, 1) == 1
+    }
+
+    /// `n` random bits, `n <= 63`.
+    fn take<R: Rng + ?Sized>(&mut self, rng: &mut R, n: usize) -> u64 {
+        let n = n as u32;
+        if n == 0 {
+            return 0;
+        }
+        if self.left < n {
+            self.word = rng.next_u64();
+            self.left = 64;
+        }
+        let out = self.word & ((1u64 << n) - 1);
+        self.word >>= n;
+        self.left -= n;
+        out
+    }
+}

@@ -1,0 +1,303 @@
+//! Who is whose child: founders, couples, children, and their generations.
+//!
+//! [`Pedigree::new`] checks the structure (every child in one couple, no one
+//! their own ancestor, fathers male and mothers female) and computes a
+//! breeding order with parents before children, and each person's generation.
+
+use super::{Genotype, Sex};
+
+/// How a person enters the lineage.
+#[derive(Clone, Debug, PartialEq)]
+pub enum PersonKind {
+    /// A founder: genotype given by the lineage.
+    Founder {
+        /// Declared sex.
+        sex: Sex,
+        /// Founder genotype (shape alleles from meshes, colour as declared).
+        genotype: Genotype,
+    },
+    /// A child of one couple.
+    Child {
+        /// Sex asked for in the lineage, if any.
+        sex: Option<Sex>,
+    },
+}
+
+/// One person of the lineage.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Person {
+    /// Stable id (file names, seeds, manifest).
+    pub id: String,
+    /// Founder or child.
+    pub kind: PersonKind,
+}
+
+/// A couple and its children, by person index.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct Couple {
+    /// Index of the father.
+    pub father: usize,
+    /// Index of the mother.
+    pub mother: usize,
+    /// Indices of the children, in lineage order.
+    pub children: Vec<usize>,
+}
+
+/// A structural problem of a pedigree, by person or couple index.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub enum PedigreeError {
+    /// A founder is also listed as someone's child.
+    FounderIsChild { person: usize, couple: usize },
+    /// A child appears in two couples.
+    TwoParentCouples {
+        person: usize,
+        first: usize,
+        second: usize,
+    },
+    /// A child appears in no couple.
+    Orphan { person: usize },
+    /// Father and mother are the same person.
+    SelfCouple { couple: usize },
+    /// The father is (or must be) female.
+    FemaleFather { couple: usize },
+    /// The mother is (or must be) male.
+    MaleMother { couple: usize },
+    /// A person is the father in one couple and the mother in another.
+    BothRoles { person: usize },
+    /// The person is among their own ancestors.
+    OwnAncestor { person: usize },
+    /// The same couple is listed twice.
+    DuplicateCouple { couple: usize, first: usize },
+}
+
+/// A validated pedigree.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Pedigree {
+    /// Everyone, in lineage order (founders then children as written).
+    pub persons: Vec<Person>,
+    /// The couples.
+    pub couples: Vec<Couple>,
+    /// For each child, its couple; `None` for founders.
+    pub parents: Vec<Option<usize>>,
+    /// The sex each child must have (asked for, or implied by being a parent).
+    pub required_sex: Vec<Option<Sex>>,
+    /// Generation of each person (SPEC §4).
+    pub generation: Vec<u32>,
+    /// Persons in breeding order: parents before their children.
+    pub order: Vec<usize>,
+}
+
+impl Pedigree {
+    /// Checks the structure and derives order, required sexes and generations.
+    /// Returns every problem found.
+    pub fn new(persons: Vec<Person>, couples: Vec<Couple>) -> Result<Self, Vec<PedigreeError>> {
+        let n = persons.len();
+        let mut errors = Vec::new();
+        let mut parents: Vec<Option<usize>> = vec![None; n];
+
+        for (c, couple) in couples.iter().enumerate() {
+            if let Some(first) = couples[..c]
+                .iter()
+                .position(|o| o.father == couple.father && o.mother == couple.mother)
+            {
+                errors.push(PedigreeError::DuplicateCouple { couple: c, first });
+            }
+            if couple.father == couple.mother {
+                errors.push(PedigreeError::SelfCouple { couple: c });
+            }
+            for &child in &couple.children {
+                if matches!(persons[child].kind, PersonKind::Founder { .. }) {
+                    errors.push(PedigreeError::FounderIsChild {
+                        person: child,
+                        couple: c,
+                    });
+                } else if let Some(first) = parents[child] {
+                    errors.push(PedigreeError::TwoParentCouples {
+                        person: child,
+                        first,
+                        second: c,
+                    });
+                } else {
+                    parents[child] = Some(c);
+                }
+            }
+        }
+        for (p, person) in persons.iter().enumerate() {
+            if matches!(person.kind, PersonKind::Child { .. }) && parents[p].is_none() {
+                errors.push(PedigreeError::Orphan { person: p });
+            }
+        }
+
+        let required_sex = required_sexes(&persons, &couples, &mut errors);
+        let order = breeding_order(&persons, &couples, &parents, &mut errors);
+        if !errors.is_empty() {
+            return Err(errors);
+        }
+        let generation = generations(&persons, &couples, &parents, &order);
+        Ok(Pedigree {
+            persons,
+            couples,
+            parents,
+            required_sex,
+            generation,
+            order,
+        })
+    }
+
+    /// Finds a person by id.
+    pub fn find(&self, id: &str) -> Option<usize> {
+        self.persons.iter().position(|p| p.id == id)
+    }
+
+    /// Whether the person is a founder.
+    pub fn is_founder(&self, person: usize) -> bool {
+        matches!(self.persons[person].kind, PersonKind::Founder { .. })
+    }
+
+    /// Father and mother of a person, if a child.
+    pub fn parents_of(&self, person: usize) -> Option<(usize, usize)> {
+        self.parents[person].map(|c| (self.couples[c].father, self.couples[c].mother))
+    }
+}
+
+/// Sexes that children must have: asked for, or implied by being a parent.
+fn required_sexes(
+    persons: &[Person],
+    couples: &[Couple],
+    errors: &mut Vec<PedigreeError>,
+) -> Vec<Option<Sex>> {
+    let declared = |p: usize| match persons[p].kind {
+        PersonKind::Founder { sex, .. } => Some(sex),
+        PersonKind::Child { sex } => sex,
+    };
+    let mut role: Vec<Option<Sex>> = vec![None; persons.len()];
+    for (c, couple) in couples.iter().enumerate() {
+        for (p, sex) in [(couple.father, Sex::Male), (couple.mother, Sex::Female)] {
+            match declared(p) {
+                Some(d) if d != sex => errors.push(if sex == Sex::Male {
+                    PedigreeError::FemaleFather { couple: c }
+                } else {
+                    PedigreeError::MaleMother { couple: c }
+                }),
+                _ => {}
+            }
+            match role[p] {
+                Some(r) if r != sex => {
+                    if !errors.contains(&PedigreeError::BothRoles { person: p }) {
+                        errors.push(PedigreeError::BothRoles { person: p });
+                    }
+                }
+                _ => role[p] = Some(sex),
+            }
+        }
+    }
+    (0..persons.len())
+        .map(|p| match persons[p].kind {
+            PersonKind::Founder { .. } => None,
+            PersonKind::Child { sex } => sex.or(role[p]),
+        })
+        .collect()
+}
+
+/// Kahn's algorithm over parent → child edges, stable in lineage order.
+/// Persons left over sit on or below a cycle; the ones on a cycle are reported.
+fn breeding_order(
+    persons: &[Person],
+    couples: &[Couple],
+    parents: &[Option<usize>],
+    errors: &mut Vec<PedigreeError>,
+) -> Vec<usize> {
+    let n = persons.len();
+    let mut done = vec![false; n];
+    let mut order = Vec::with_capacity(n);
+    loop {
+        let before = order.len();
+        for p in 0..n {
+            if done[p] {
+                continue;
+            }
+            let ready = match parents[p] {
+                None => true,
+                Some(c) => done[couples[c].father] && done[couples[c].mother],
+            };
+            if ready {
+                done[p] = true;
+                order.push(p);
+            }
+        }
+        if order.len() == n || order.len() == before {
+            break;
+        }
+    }
+    for p in 0..n {
+        if !done[p] && is_own_ancestor(p, couples, parents) {
+            errors.push(PedigreeError::OwnAncestor { person: p });
+        }
+    }
+    order
+}
+
+fn is_own_ancestor(person: usize, couples: &[Couple], parents: &[Option<usize>]) -> bool {
+    let mut seen = vec![false; parents.len()];
+    let mut stack: Vec<usize> = Vec::new();
+    let push_parents = |p: usize, stack: &mut Vec<usize>| {
+        if let Some(c) = parents[p] {
+            stack.push(couples[c].father);
+            stack.push(couples[c].mother);
+        }
+    };
+    push_parents(person, &mut stack);
+    while let Some(a) = stack.pop() {
+        if a == person {
+            return true;
+        }
+        if !std::mem::replace(&mut seen[a], true) {
+            push_parents(a, &mut stack);
+        }
+    }
+    false
+}
+
+/// Founders who start the lineage are generation 0; a child is one more than
+/// its parents' larger generation; an outsider (a founder whose every spouse
+/// is a child) takes its spouses' largest generation.
+fn generations(
+    persons: &[Person],
+    couples: &[Couple],
+    parents: &[Option<usize>],
+    order: &[usize],
+) -> Vec<u32> {
+    let n = persons.len();
+    let is_founder = |p: usize| matches!(persons[p].kind, PersonKind::Founder { .. });
+    let mut spouses: Vec<Vec<usize>> = vec![Vec::new(); n];
+    for couple in couples {
+        spouses[couple.father].push(couple.mother);
+        spouses[couple.mother].push(couple.father);
+    }
+    let outsider: Vec<bool> = (0..n)
+        .map(|p| {
+            is_founder(p) && !spouses[p].is_empty() && spouses[p].iter().all(|&s| !is_founder(s))
+        })
+        .collect();
+    let mut generation = vec![0u32; n];
+    // Outsiders feed back into their descendants; a few passes settle it. A
+    // founder who marries their own descendant keeps the last pass's value.
+    for _ in 0..=n.min(64) {
+        let mut changed = false;
+        for &p in order {
+            let g = match parents[p] {
+                Some(c) => 1 + generation[couples[c].father].max(generation[couples[c].mother]),
+                None if outsider[p] => spouses[p].iter().map(|&s| generation[s]).max().unwrap_or(0),
+                None => 0,
+            };
+            if g != generation[p] {
+                generation[p] = g;
+                changed = true;
+            }
+        }
+        if !changed {
+            break;
+        }
+    }
+    generation
+}

@@ -1,0 +1,21 @@
+//! kindred breeds families of 3D characters by simulating human diploid
+//! reproduction: meiosis and fecundation over a genome of shape, colour and
+//! sex genes, expressed on founder meshes that share one topology.
+//!
+//! The crate is a library with a thin binary over it. See `ARCHITECTURE.md`
+//! for the map; in short:
+//!
+//! - [`genetics`]: the pure core (genome, alleles, meiosis, dominance);
+//! - [`config`]: TOML files in, a validated [`lineage::Lineage`] out;
+//! - [`describe`]: how genotypes and phenotypes are named in outputs;
+//! - [`commands`]: the subcommands over validated options.
+
+pub mod commands;
+pub mod config;
+pub mod describe;
+pub mod error;
+pub mod genetics;
+pub mod lineage;
+pub mod seed;
+
+pub use error::{Error, Result};

@@ -1,0 +1,162 @@
+//! A validated lineage: everything a run needs, resolved and checked.
+//!
+//! Built by [`crate::config::load`] from the TOML files; read by the
+//! genetics, mesh and output stages. Paths are resolved relative to the
+//! lineage file; every item keeps the [`Location`] it was declared at so that
+//! later stages (meshes, regions) can still name the file, line and column.
+
+use std::path::PathBuf;
+
+use crate::error::{Location, Problem};
+use crate::genetics::family::{Family, breed};
+use crate::genetics::pedigree::Pedigree;
+use crate::genetics::{AlleleTable, DominanceMode, GeneIndex, Genome};
+
+/// Default number of meioses per parent and couple.
+pub const DEFAULT_MEIOSES_PER_PARENT: u32 = 32;
+/// The most meioses per parent a lineage may ask for.
+pub const MAX_MEIOSES_PER_PARENT: u32 = 4096;
+/// The most individuals (founders and children) in one lineage.
+pub const MAX_INDIVIDUALS: usize = 100_000;
+/// The longest id (ids become file names).
+pub const MAX_ID_LEN: usize = 64;
+
+/// A file named by the lineage, resolved, with where it was named.
+#[derive(Clone, Debug, PartialEq)]
+pub struct FileRef {
+    /// Resolved path.
+    pub path: PathBuf,
+    /// As written in the TOML.
+    pub written: String,
+    /// Where it was written.
+    pub declared_at: Location,
+}
+
+impl FileRef {
+    /// A problem about this file, placed at its declaration.
+    pub fn problem(&self, field: impl Into<String>, message: impl Into<String>) -> Problem {
+        Problem::new(self.declared_at.clone(), field, message)
+    }
+}
+
+/// How shape alleles are expressed on the mesh.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum ExpressionModel {
+    /// Region displacement fields (default).
+    Region,
+    /// The paper's Figure 10: landmark displacement with linear falloff.
+    Landmark,
+}
+
+/// How normals are produced.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum NormalModel {
+    /// Blend the founders' normals with the positions' weights.
+    Blend,
+    /// Recompute area-weighted normals, welded across UV seams.
+    Recompute,
+}
+
+/// Where a landmark is.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum LandmarkAt {
+    /// A vertex index in the concatenated primitives.
+    Vertex(u32),
+    /// A position in the GLB's coordinates, snapped to the nearest vertex.
+    Position([f64; 3]),
+}
+
+/// One landmark of a region.
+#[derive(Clone, Debug, PartialEq)]
+pub struct LandmarkDef {
+    /// Anthropometric name, if given.
+    pub name: Option<String>,
+    /// Where it is.
+    pub at: LandmarkAt,
+    /// Influence radius (> 0), in mesh units.
+    pub radius: f64,
+    /// Where it was declared.
+    pub declared_at: Location,
+}
+
+/// How a shape gene's influence zone is given.
+#[derive(Clone, Debug, PartialEq)]
+pub enum RegionSource {
+    /// Spherical zones around landmarks with linear falloff.
+    Landmarks(Vec<LandmarkDef>),
+    /// A per-vertex weight map (JSON array of numbers in 0..=1).
+    Weights(FileRef),
+    /// The weight the other genes leave.
+    Rest,
+}
+
+/// The influence zone of one shape gene.
+#[derive(Clone, Debug, PartialEq)]
+pub struct RegionDef {
+    /// The gene.
+    pub gene: GeneIndex,
+    /// The zone.
+    pub source: RegionSource,
+    /// Where it was declared.
+    pub declared_at: Location,
+}
+
+/// The `[mesh]` settings and regions.
+#[derive(Clone, Debug, PartialEq)]
+pub struct MeshSettings {
+    /// Expression model.
+    pub expression: ExpressionModel,
+    /// Normal model.
+    pub normals: NormalModel,
+    /// Regions, in genome order of their genes.
+    pub regions: Vec<RegionDef>,
+    /// Given female average mesh.
+    pub female_average: Option<FileRef>,
+    /// Given male average mesh.
+    pub male_average: Option<FileRef>,
+}
+
+/// A validated lineage.
+#[derive(Clone, Debug)]
+pub struct Lineage {
+    /// Its name.
+    pub name: String,
+    /// The seed every draw derives from.
+    pub seed: u64,
+    /// The lineage file.
+    pub file: PathBuf,
+    /// Genome layout, with the lineage's palette and material overrides.
+    pub genome: Genome,
+    /// Every allele of the lineage.
+    pub alleles: AlleleTable,
+    /// Dominance mode of each gene.
+    pub dominance: Vec<DominanceMode>,
+    /// Founders, couples, children.
+    pub pedigree: Pedigree,
+    /// Meioses per parent that fill a couple's pools.
+    pub meioses_per_parent: u32,
+    /// Mesh of each person (founders only).
+    pub meshes: Vec<Option<FileRef>>,
+    /// Expression settings.
+    pub mesh: MeshSettings,
+    /// Things that are allowed but probably not meant (shown by `check`).
+    pub warnings: Vec<Problem>,
+}
+
+impl Lineage {
+    /// Breeds everyone: the genotype and sex of each person.
+    pub fn breed(&self) -> Family {
+        breed(
+            &self.genome,
+            &self.alleles,
+            &self.pedigree,
+            self.seed,
+            self.meioses_per_parent,
+        )
+    }
+
+    /// Index of a person by id.
+    pub fn person(&self, id: &str) -> Option<usize> {
+        self.pedigree.find(id)
+    }
+}
