@@ -7,15 +7,22 @@
 //!
 //! - [`genetics`]: the pure core (genome, alleles, meiosis, dominance);
 //! - [`config`]: TOML files in, a validated [`lineage::Lineage`] out;
+//! - [`mesh`]: founder GLBs, regions, expression, GLB writing;
+//! - [`layout`]: the family-tree layout;
+//! - [`build`] and [`output`]: the pipeline and its atomic output folder;
 //! - [`describe`]: how genotypes and phenotypes are named in outputs;
 //! - [`commands`]: the subcommands over validated options.
 
+pub mod build;
 pub mod commands;
 pub mod config;
 pub mod describe;
 pub mod error;
 pub mod genetics;
+pub mod layout;
 pub mod lineage;
+pub mod mesh;
+pub mod output;
 pub mod seed;
 
 pub use error::{Error, Result};

@@ -29,6 +29,20 @@ struct Cli {
 
 #[derive(Subcommand)]
 enum Command {
+    /// Breed a lineage and write one GLB per individual and a manifest.
+    Run {
+        /// The lineage TOML.
+        lineage: PathBuf,
+        /// The output folder (default: `out/<lineage name>` beside the lineage file).
+        #[arg(long)]
+        out: Option<PathBuf>,
+        /// Worker threads (default: one per core). Output is the same for any number.
+        #[arg(long)]
+        jobs: Option<usize>,
+        /// No progress bar or summary line.
+        #[arg(long, short)]
+        quiet: bool,
+    },
     /// Validate a lineage and its meshes and report every problem.
     Check {
         /// The lineage TOML.
@@ -67,6 +81,12 @@ fn main() -> ExitCode {
     let stdout = std::io::stdout();
     let mut out = stdout.lock();
     let result = match cli.command {
+        Command::Run {
+            lineage,
+            out,
+            jobs,
+            quiet,
+        } => run(&lineage, out, jobs, quiet),
         Command::Check { lineage } => commands::check(&lineage, &mut out),
         Command::Cross {
             lineage,
@@ -98,6 +118,45 @@ fn main() -> ExitCode {
             ExitCode::from(e.exit_code())
         }
     }
+}
+
+fn run(
+    path: &std::path::Path,
+    out: Option<PathBuf>,
+    jobs: Option<usize>,
+    quiet: bool,
+) -> kindred::Result<()> {
+    if jobs == Some(0) {
+        return Err(Error::Usage("--jobs must be at least 1".into()));
+    }
+    let out = match out {
+        Some(out) => out,
+        None => {
+            let lineage = config::load(path)?;
+            path.parent()
+                .unwrap_or(std::path::Path::new(""))
+                .join("out")
+                .join(&lineage.name)
+        }
+    };
+    let options = kindred::build::BuildOptions {
+        out: out.clone(),
+        jobs,
+        progress: !quiet,
+    };
+    let report = commands::run(path, &options)?;
+    if !quiet {
+        eprintln!(
+            "{}: {} individuals in {} ({} written, {} unchanged) in {:.2} s",
+            report.lineage,
+            report.individuals,
+            out.display(),
+            report.written,
+            report.reused,
+            report.seconds
+        );
+    }
+    Ok(())
 }
 
 /// Prints an error and its chain of causes to stderr.

@@ -6,7 +6,9 @@
 mod check;
 mod cross;
 mod inspect;
+mod run;
 
 pub use check::check;
 pub use cross::{CrossOptions, MAX_COUNT, cross};
 pub use inspect::inspect;
+pub use run::run;

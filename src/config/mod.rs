@@ -59,11 +59,14 @@ impl Source<'_> {
                 Some(span) => self.at(span),
                 None => Location::file(self.path),
             };
-            Problem::new(
-                location,
-                "",
-                format!("{} (fix the TOML syntax or field)", e.message().trim_end()),
-            )
+            let message = e.message().trim_end();
+            // A misspelt field is not a syntax error: say what to do about it.
+            let advice = if message.starts_with("unknown field") {
+                "check its spelling or remove it"
+            } else {
+                "fix the TOML syntax or field"
+            };
+            Problem::new(location, "", format!("{message} ({advice})"))
         })
     }
 }
@@ -717,20 +720,22 @@ impl Validator<'_> {
             }
             PedigreeError::FemaleFather { couple: c } => {
                 let (idx, f, _) = couple(c).clone();
-                let father = &self.source.text[f.clone()];
+                // The id as written, without its TOML quotes, quoted like
+                // every other id in messages ('eve', not "eve").
+                let father = self.source.text[f.clone()].trim_matches(['"', '\'']);
                 self.report(
                     f,
                     format!("couple[{idx}].father"),
-                    format!("{father} is female; a father must be male (swap father and mother, or fix the sex)"),
+                    format!("'{father}' is female; a father must be male (swap father and mother, or fix the sex)"),
                 );
             }
             PedigreeError::MaleMother { couple: c } => {
                 let (idx, _, m) = couple(c).clone();
-                let mother = &self.source.text[m.clone()];
+                let mother = self.source.text[m.clone()].trim_matches(['"', '\'']);
                 self.report(
                     m,
                     format!("couple[{idx}].mother"),
-                    format!("{mother} is male; a mother must be female (swap father and mother, or fix the sex)"),
+                    format!("'{mother}' is male; a mother must be female (swap father and mother, or fix the sex)"),
                 );
             }
             PedigreeError::BothRoles { person } => {

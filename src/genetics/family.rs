@@ -72,9 +72,14 @@ impl CouplePools {
         for _ in 0..SEX_REDRAWS {
             sperm = draw(rng, &self.sperm);
             ovum = draw(rng, &self.ova);
-            let child = Genotype::fecundation(self.sperm.get(sperm), self.ova.get(ovum));
-            if sex.is_none_or(|s| child.sex(genome, alleles) == s) {
-                return child;
+            // The child's sex is read from the two gametes' sex alleles, so a
+            // redraw builds (allocates) no genotype; same draws, same result.
+            let is_male = || {
+                alleles.is_y(self.sperm.get(sperm).alleles[genome.sex_gene])
+                    || alleles.is_y(self.ova.get(ovum).alleles[genome.sex_gene])
+            };
+            if sex.is_none_or(|s| (s == Sex::Male) == is_male()) {
+                return Genotype::fecundation(self.sperm.get(sperm), self.ova.get(ovum));
             }
         }
         // Every meiosis of an XY father yields two X and two Y sperm, so a

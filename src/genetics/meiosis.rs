@@ -99,6 +99,16 @@ fn uniform_crossover<R: Rng + ?Sized>(
 /// The map model: chiasmata uniform along the chromosome, Poisson in number
 /// with mean `2L`, each between a random pair of non-sister chromatids, which
 /// exchange everything distal to it.
+///
+/// The chiasmata are applied from the most distal to the most proximal. An
+/// exchange only changes genes distal to its chiasma, so when a chiasma is
+/// applied the chromatids at its position are still the duplicated homologs
+/// (0, 1 paternal sisters; 2, 3 maternal sisters) and "a sister of 0/1 with a
+/// sister of 2/3" is really a non-sister pair there. Applied in draw order, a
+/// proximal exchange applied first would have swapped the chromatids' content
+/// at a more distal position, so later "non-sister" picks were often sisters
+/// there (a no-op for recombination): recombination fell below Haldane's
+/// function (4.3% instead of 4.8% at 5 cM in the tests).
 fn map_crossover<R: Rng + ?Sized>(
     chromatids: &mut [u64; 4],
     genome: &Genome,
@@ -106,15 +116,33 @@ fn map_crossover<R: Rng + ?Sized>(
     rng: &mut R,
     bits: &mut BitSource,
 ) {
-    let chiasmata = poisson(rng, 2.0 * chromosome.length);
+    let chiasmata = poisson(rng, 2.0 * chromosome.length) as usize;
+    if chiasmata == 0 {
+        return;
+    }
     let positions = &genome.genes[chromosome.genes.clone()];
     let all = low_bits(positions.len());
-    for _ in 0..chiasmata {
+    // (position, sister, partner), drawn in the same order as before; kept on
+    // the stack for the usual counts (mean 2L <= 20), on the heap beyond.
+    const ON_STACK: usize = 64;
+    let mut stack = [(0.0f64, 0usize, 0usize); ON_STACK];
+    let mut heap = Vec::new();
+    let drawn: &mut [(f64, usize, usize)] = if chiasmata <= ON_STACK {
+        &mut stack[..chiasmata]
+    } else {
+        heap.resize(chiasmata, (0.0, 0, 0));
+        &mut heap
+    };
+    for slot in drawn.iter_mut() {
         let at = rng.random::<f64>() * chromosome.length;
-        let proximal = positions.iter().take_while(|g| g.position <= at).count();
-        let distal = all & !low_bits(proximal);
         let sister = usize::from(bits.bit(rng));
         let partner = 2 + usize::from(bits.bit(rng));
+        *slot = (at, sister, partner);
+    }
+    drawn.sort_unstable_by(|a, b| b.0.total_cmp(&a.0));
+    for &(at, sister, partner) in drawn.iter() {
+        let proximal = positions.iter().take_while(|g| g.position <= at).count();
+        let distal = all & !low_bits(proximal);
         exchange(chromatids, sister, partner, distal);
     }
 }

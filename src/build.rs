@@ -1,0 +1,527 @@
+//! Building a lineage's output folder: the pipeline behind `run` and `watch`.
+//!
+//! 1. load the founder meshes and check that they share one topology;
+//! 2. breed everyone (pure genetics) and lay out the tree;
+//! 3. express and encode each individual in parallel, straight to a staging
+//!    folder (one mesh in memory per worker, so memory does not grow with the
+//!    number of individuals); an individual whose inputs did not change since
+//!    the last build is hard-linked from it instead;
+//! 4. stream the manifest, then swap the staging folder in ([`crate::output`]).
+
+use std::collections::BTreeMap;
+use std::hash::{DefaultHasher, Hash, Hasher};
+use std::io::{BufWriter, Write};
+use std::path::{Path, PathBuf};
+use std::time::Instant;
+
+use glam::Vec3;
+use rayon::prelude::*;
+use serde_json::{Value, json};
+
+use crate::describe::{express, genotype_json, phenotype_json};
+use crate::error::{Error, Problem, Result};
+use crate::genetics::expression::Phenotype;
+use crate::genetics::family::Family;
+use crate::genetics::{AlleleKind, Sex};
+use crate::layout::layout;
+use crate::lineage::{FileRef, Lineage};
+use crate::mesh::glb::{self, GlbContent, GlbError};
+use crate::mesh::model::{Model, ModelInputs};
+use crate::mesh::topology::{ADVICE, first_difference};
+use crate::mesh::{MeshFile, Topology};
+use crate::output::{MANIFEST, STATE, Staging};
+
+/// How to build.
+#[derive(Clone, Debug, Default)]
+pub struct BuildOptions {
+    /// The output folder.
+    pub out: PathBuf,
+    /// Worker threads (`None`: one per core).
+    pub jobs: Option<usize>,
+    /// Show a progress bar (on a terminal).
+    pub progress: bool,
+}
+
+/// What a build did.
+#[derive(Clone, Debug, PartialEq)]
+pub struct BuildReport {
+    /// Lineage name.
+    pub lineage: String,
+    /// Individuals in the output.
+    pub individuals: usize,
+    /// GLBs expressed and written.
+    pub written: usize,
+    /// GLBs reused unchanged from the previous output.
+    pub reused: usize,
+    /// Wall time.
+    pub seconds: f64,
+}
+
+/// The founder meshes of a lineage, read and checked.
+pub struct Assets {
+    /// One per founder, in pedigree order.
+    pub founders: Vec<MeshFile>,
+    /// Given female average.
+    pub female_average: Option<MeshFile>,
+    /// Given male average.
+    pub male_average: Option<MeshFile>,
+}
+
+/// A founder mesh that could not be read, with whether it looked incomplete
+/// (still being written) rather than broken.
+#[derive(Debug)]
+pub struct MeshProblem {
+    /// The problem.
+    pub problem: Problem,
+    /// True when the file looked truncated.
+    pub incomplete: bool,
+}
+
+/// Reads every founder mesh and the given averages; checks one topology.
+/// Returns every problem found.
+pub fn load_assets(lineage: &Lineage) -> std::result::Result<Assets, Vec<MeshProblem>> {
+    let mut problems: Vec<MeshProblem> = Vec::new();
+    let founders: Vec<usize> = (0..lineage.pedigree.persons.len())
+        .filter(|&p| lineage.pedigree.is_founder(p))
+        .collect();
+    let read =
+        |file: &FileRef, field: String, problems: &mut Vec<MeshProblem>| -> Option<MeshFile> {
+            match glb::read_file(&file.path) {
+                Ok(mesh) => Some(mesh),
+                Err(e) => {
+                    let incomplete = matches!(e, GlbError::Incomplete(_));
+                    let message = if file.path.exists() {
+                        format!("{}: {}", file.path.display(), e.message())
+                    } else {
+                        format!(
+                            "{} does not exist; check the path (relative to the lineage file)",
+                            file.path.display()
+                        )
+                    };
+                    problems.push(MeshProblem {
+                        problem: file.problem(field, message),
+                        incomplete,
+                    });
+                    None
+                }
+            }
+        };
+    let mut meshes = Vec::new();
+    for &f in &founders {
+        let id = &lineage.pedigree.persons[f].id;
+        match &lineage.meshes[f] {
+            Some(file) => meshes.push(read(file, format!("founder \"{id}\".mesh"), &mut problems)),
+            None => {
+                problems.push(MeshProblem {
+                    problem: Problem::new(
+                        crate::error::Location::file(&lineage.file),
+                        format!("founder \"{id}\".mesh"),
+                        format!("founder '{id}' has no mesh; add mesh = \"founders/{id}.glb\" to build meshes"),
+                    ),
+                    incomplete: false,
+                });
+                meshes.push(None);
+            }
+        }
+    }
+    let female_average = lineage
+        .mesh
+        .female_average
+        .as_ref()
+        .and_then(|f| read(f, "mesh.female_average".into(), &mut problems));
+    let male_average = lineage
+        .mesh
+        .male_average
+        .as_ref()
+        .and_then(|f| read(f, "mesh.male_average".into(), &mut problems));
+
+    // One topology: compare everyone to the first readable founder.
+    let reference = founders
+        .iter()
+        .zip(&meshes)
+        .find_map(|(&f, m)| m.as_ref().map(|m| (f, m)));
+    if let Some((rf, reference)) = reference {
+        let reference_name = lineage.meshes[rf]
+            .as_ref()
+            .map_or(String::new(), |r| r.written.clone());
+        let others = founders
+            .iter()
+            .zip(&meshes)
+            .filter_map(|(&f, m)| {
+                Some((
+                    lineage.meshes[f].as_ref()?,
+                    m.as_ref()?,
+                    format!("founder \"{}\".mesh", lineage.pedigree.persons[f].id),
+                ))
+            })
+            .chain(
+                lineage
+                    .mesh
+                    .female_average
+                    .as_ref()
+                    .zip(female_average.as_ref())
+                    .map(|(r, m)| (r, m, "mesh.female_average".to_string())),
+            )
+            .chain(
+                lineage
+                    .mesh
+                    .male_average
+                    .as_ref()
+                    .zip(male_average.as_ref())
+                    .map(|(r, m)| (r, m, "mesh.male_average".to_string())),
+            );
+        for (file, mesh, field) in others {
+            if let Some(diff) =
+                first_difference(&reference.topology, &mesh.topology, &reference_name)
+            {
+                problems.push(MeshProblem {
+                    problem: file.problem(
+                        field,
+                        format!(
+                            "{} does not share the founders' topology: {diff}; {ADVICE}",
+                            file.path.display()
+                        ),
+                    ),
+                    incomplete: false,
+                });
+            }
+        }
+    }
+    if !problems.is_empty() {
+        return Err(problems);
+    }
+    Ok(Assets {
+        founders: meshes.into_iter().flatten().collect(),
+        female_average,
+        male_average,
+    })
+}
+
+/// Turns mesh problems into the error of a run.
+pub fn mesh_error(problems: Vec<MeshProblem>) -> Error {
+    Error::Mesh(problems.into_iter().map(|p| p.problem).collect())
+}
+
+/// Builds the expression model from loaded assets.
+pub fn model(lineage: &Lineage, assets: &Assets) -> Result<Model> {
+    let sexes: Vec<Sex> = (0..assets.founders.len())
+        .map(|f| match lineage.pedigree.persons[f].kind {
+            crate::genetics::pedigree::PersonKind::Founder { sex, .. } => sex,
+            crate::genetics::pedigree::PersonKind::Child { .. } => Sex::Female,
+        })
+        .collect();
+    let inputs = ModelInputs {
+        founders: &assets.founders,
+        sexes: &sexes,
+        female_average: assets.female_average.as_ref(),
+        male_average: assets.male_average.as_ref(),
+    };
+    Model::build(lineage, &inputs).map_err(Error::Lineage)
+}
+
+/// Everything needed to write one individual, computed before the parallel part.
+struct Job<'a> {
+    person: usize,
+    id: &'a str,
+    phenotype: Phenotype,
+    extras: Value,
+    colours: Vec<(usize, [f32; 4])>,
+    fingerprint: u64,
+}
+
+/// Builds the output folder of a lineage.
+pub fn build(lineage: &Lineage, model: &Model, options: &BuildOptions) -> Result<BuildReport> {
+    let started = Instant::now();
+    let family = lineage.breed();
+    let positions = layout(&lineage.pedigree);
+    let staging = Staging::begin(&options.out)?;
+    let previous = previous_fingerprints(&options.out);
+
+    let global = model_fingerprint(lineage, model);
+    let founder_prints: Vec<u64> = (0..model_founders(lineage))
+        .map(|f| founder_fingerprint(model, f))
+        .collect();
+    let jobs: Vec<Job<'_>> = (0..lineage.pedigree.persons.len())
+        .map(|p| job(lineage, model, &family, p, global, &founder_prints))
+        .collect();
+
+    let threads = options
+        .jobs
+        .unwrap_or_else(|| std::thread::available_parallelism().map_or(1, |n| n.get()))
+        .max(1);
+    let pool = rayon::ThreadPoolBuilder::new()
+        .num_threads(threads)
+        .build()
+        .map_err(|e| Error::Usage(format!("cannot start {threads} worker threads: {e}")))?;
+    let bar = progress_bar(options.progress, jobs.len() as u64);
+    let results: Vec<Result<bool>> = pool.install(|| {
+        jobs.par_iter()
+            .map_init(
+                || (Vec::new(), Vec::new(), Vec::new()),
+                |(pos, nor, bytes), job| {
+                    let relative = format!("individuals/{}.glb", job.id);
+                    let reused =
+                        previous.get(job.id) == Some(&job.fingerprint) && staging.reuse(&relative);
+                    if !reused {
+                        encode(lineage, model, job, pos, nor, bytes);
+                        staging.write(&relative, bytes)?;
+                    }
+                    if let Some(b) = &bar {
+                        b.inc(1);
+                    }
+                    Ok(reused)
+                },
+            )
+            .collect()
+    });
+    if let Some(b) = &bar {
+        b.finish_and_clear();
+    }
+    let mut reused = 0;
+    for r in results {
+        reused += usize::from(r?);
+    }
+
+    write_manifest(lineage, &family, &jobs, &positions, &staging)?;
+    let state: BTreeMap<&str, String> = jobs
+        .iter()
+        .map(|j| (j.id, format!("{:016x}", j.fingerprint)))
+        .collect();
+    let state = json!({ "format": "kindred.state", "version": 1, "fingerprints": state });
+    staging.write(STATE, state.to_string().as_bytes())?;
+    staging.commit()?;
+    Ok(BuildReport {
+        lineage: lineage.name.clone(),
+        individuals: jobs.len(),
+        written: jobs.len() - reused,
+        reused,
+        seconds: started.elapsed().as_secs_f64(),
+    })
+}
+
+fn model_founders(lineage: &Lineage) -> usize {
+    (0..lineage.pedigree.persons.len())
+        .filter(|&p| lineage.pedigree.is_founder(p))
+        .count()
+}
+
+fn progress_bar(enabled: bool, len: u64) -> Option<indicatif::ProgressBar> {
+    use std::io::IsTerminal;
+    if !enabled || !std::io::stderr().is_terminal() {
+        return None;
+    }
+    let bar = indicatif::ProgressBar::new(len);
+    if let Ok(style) = indicatif::ProgressStyle::with_template(
+        "{spinner} {pos}/{len} individuals [{bar:40}] {eta}",
+    ) {
+        bar.set_style(style.progress_chars("=> "));
+    }
+    Some(bar)
+}
+
+fn job<'a>(
+    lineage: &'a Lineage,
+    model: &Model,
+    family: &Family,
+    person: usize,
+    global: u64,
+    founders: &[u64],
+) -> Job<'a> {
+    let pedigree = &lineage.pedigree;
+    let id = pedigree.persons[person].id.as_str();
+    let phenotype = express(lineage, &family.genotypes[person]);
+    let (father, mother) = match pedigree.parents_of(person) {
+        Some((f, m)) => (json!(pedigree.persons[f].id), json!(pedigree.persons[m].id)),
+        None => (Value::Null, Value::Null),
+    };
+    let extras = json!({ "kindred": {
+        "id": id,
+        "sex": family.sexes[person].as_str(),
+        "generation": pedigree.generation[person],
+        "father": father,
+        "mother": mother,
+    }});
+    let colours = material_colours(lineage, &model.topology, &phenotype);
+
+    let mut h = DefaultHasher::new();
+    global.hash(&mut h);
+    extras.to_string().hash(&mut h);
+    for (m, c) in &colours {
+        m.hash(&mut h);
+        c.map(f32::to_bits).hash(&mut h);
+    }
+    phenotype.sex.hash(&mut h);
+    if pedigree.is_founder(person) {
+        founders[person].hash(&mut h);
+    } else {
+        for (gene, e) in &phenotype.shapes {
+            for (allele, w) in e.by_allele() {
+                if let AlleleKind::Shape { source, .. } = lineage.alleles.get(allele).kind {
+                    (gene, source, w.to_bits(), founders[source]).hash(&mut h);
+                }
+            }
+        }
+    }
+    Job {
+        person,
+        id,
+        phenotype,
+        extras,
+        colours,
+        fingerprint: h.finish(),
+    }
+}
+
+/// Base colours of the materials named by colour traits (linear RGBA, the
+/// material's own alpha kept).
+fn material_colours(
+    lineage: &Lineage,
+    topology: &Topology,
+    phenotype: &Phenotype,
+) -> Vec<(usize, [f32; 4])> {
+    let mut out = Vec::new();
+    for (t, colour) in lineage.genome.traits.iter().zip(&phenotype.colours) {
+        for m in topology.materials_named(&t.materials) {
+            let alpha = topology.materials[m]
+                .pbr_metallic_roughness
+                .base_color_factor
+                .0[3];
+            let [r, g, b] = colour.colour.map(srgb_to_linear);
+            out.push((m, [r, g, b, alpha]));
+        }
+    }
+    out
+}
+
+fn srgb_to_linear(c: u8) -> f32 {
+    let c = f32::from(c) / 255.0;
+    if c <= 0.04045 {
+        c / 12.92
+    } else {
+        ((c + 0.055) / 1.055).powf(2.4)
+    }
+}
+
+/// Expresses (or, for founders, copies) one individual and encodes its GLB.
+fn encode(
+    lineage: &Lineage,
+    model: &Model,
+    job: &Job<'_>,
+    pos: &mut Vec<Vec3>,
+    nor: &mut Vec<Vec3>,
+    bytes: &mut Vec<u8>,
+) {
+    let (positions, normals): (&[Vec3], &[Vec3]) = if lineage.pedigree.is_founder(job.person) {
+        model.founder(job.person)
+    } else {
+        model.express(
+            job.phenotype.sex,
+            &job.phenotype.shapes,
+            &lineage.alleles,
+            pos,
+            nor,
+        );
+        (pos, nor)
+    };
+    let content = GlbContent {
+        topology: &model.topology,
+        positions,
+        normals,
+        name: job.id,
+        extras: &job.extras,
+        colours: &job.colours,
+    };
+    glb::write(&content, bytes);
+}
+
+fn write_manifest(
+    lineage: &Lineage,
+    family: &Family,
+    jobs: &[Job<'_>],
+    layout: &[[f64; 2]],
+    staging: &Staging,
+) -> Result<()> {
+    let path = staging.dir().join(MANIFEST);
+    let io = |e| Error::io("write", &path, e);
+    let file = std::fs::File::create(&path).map_err(|e| Error::io("create", &path, e))?;
+    let mut w = BufWriter::new(file);
+    let pedigree = &lineage.pedigree;
+    // Streamed one individual at a time: memory stays flat in their number.
+    write!(
+        w,
+        "{{\n  \"format\": \"kindred.manifest\",\n  \"version\": 1,\n  \"lineage\": {},\n  \"seed\": {},\n  \"individuals\": [",
+        json!(lineage.name),
+        lineage.seed
+    )
+    .map_err(io)?;
+    for (k, job) in jobs.iter().enumerate() {
+        let p = job.person;
+        let (father, mother) = match pedigree.parents_of(p) {
+            Some((f, m)) => (json!(pedigree.persons[f].id), json!(pedigree.persons[m].id)),
+            None => (Value::Null, Value::Null),
+        };
+        let entry = json!({
+            "id": job.id,
+            "sex": family.sexes[p].as_str(),
+            "generation": pedigree.generation[p],
+            "founder": pedigree.is_founder(p),
+            "father": father,
+            "mother": mother,
+            "mesh": format!("individuals/{}.glb", job.id),
+            "layout": layout[p],
+            "genotype": genotype_json(lineage, &family.genotypes[p]),
+            "phenotype": phenotype_json(lineage, &job.phenotype),
+        });
+        write!(w, "{}\n    {}", if k == 0 { "" } else { "," }, entry).map_err(io)?;
+    }
+    let couples: Vec<Value> = pedigree
+        .couples
+        .iter()
+        .map(|c| {
+            json!({
+                "father": pedigree.persons[c.father].id,
+                "mother": pedigree.persons[c.mother].id,
+                "children": c.children.iter().map(|&ch| pedigree.persons[ch].id.as_str()).collect::<Vec<_>>(),
+            })
+        })
+        .collect();
+    write!(w, "\n  ],\n  \"couples\": {}\n}}\n", Value::Array(couples)).map_err(io)?;
+    w.flush().map_err(io)
+}
+
+fn previous_fingerprints(out: &Path) -> BTreeMap<String, u64> {
+    let Ok(text) = std::fs::read_to_string(out.join(STATE)) else {
+        return BTreeMap::new();
+    };
+    let Ok(value) = serde_json::from_str::<Value>(&text) else {
+        return BTreeMap::new();
+    };
+    value
+        .get("fingerprints")
+        .and_then(Value::as_object)
+        .map(|m| {
+            m.iter()
+                .filter_map(|(k, v)| Some((k.clone(), u64::from_str_radix(v.as_str()?, 16).ok()?)))
+                .collect()
+        })
+        .unwrap_or_default()
+}
+
+/// Hash of everything shared by all individuals: kindred's version, the
+/// settings, topology, averages and zones.
+fn model_fingerprint(lineage: &Lineage, model: &Model) -> u64 {
+    let mut h = DefaultHasher::new();
+    env!("CARGO_PKG_VERSION").hash(&mut h);
+    format!("{:?}{:?}", lineage.mesh.expression, lineage.mesh.normals).hash(&mut h);
+    model.fingerprint(&mut h);
+    h.finish()
+}
+
+fn founder_fingerprint(model: &Model, founder: usize) -> u64 {
+    let mut h = DefaultHasher::new();
+    let (p, n) = model.founder(founder);
+    for v in p.iter().chain(n) {
+        v.to_array().map(f32::to_bits).hash(&mut h);
+    }
+    h.finish()
+}

@@ -1,0 +1,517 @@
+//! Reading founder GLBs and writing individuals' GLBs.
+//!
+//! Reading checks the container first (magic, version, a length header that
+//! matches the file: a file Blender is still writing fails here), refuses
+//! compression extensions with advice on how to re-export, and then uses the
+//! `gltf` crate for the document and its embedded buffer. Writing builds a
+//! `gltf_json::Root` and wraps it in a [`gltf::binary::Glb`], with 4-byte
+//! aligned views and exact POSITION bounds.
+
+use std::borrow::Cow;
+use std::path::Path;
+
+use glam::Vec3;
+use gltf_json as json;
+use json::validation::Checked::Valid;
+use json::validation::USize64;
+
+use super::{MeshFile, Primitive, Topology};
+
+/// The largest GLB kindred reads.
+pub const MAX_GLB_BYTES: u64 = 512 * 1024 * 1024;
+/// The most vertices a founder mesh may have.
+pub const MAX_VERTICES: usize = 4_000_000;
+/// The most primitives a founder mesh may have.
+pub const MAX_PRIMITIVES: usize = 256;
+
+/// Why a GLB could not be read. [`GlbError::Incomplete`] is what a file being
+/// written looks like; the watcher waits on it instead of reporting it.
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub enum GlbError {
+    /// Shorter than its header says, or cut inside a chunk.
+    Incomplete(String),
+    /// Anything else: not a GLB, unsupported, no mesh, limits.
+    Invalid(String),
+}
+
+impl GlbError {
+    /// The sentence describing the problem.
+    pub fn message(&self) -> &str {
+        match self {
+            GlbError::Incomplete(m) | GlbError::Invalid(m) => m,
+        }
+    }
+}
+
+/// Extensions that change vertex data and that kindred cannot read.
+const COMPRESSION: [(&str, &str); 3] = [
+    ("KHR_draco_mesh_compression", "Draco mesh compression"),
+    ("KHR_mesh_quantization", "mesh quantization"),
+    ("EXT_meshopt_compression", "meshopt compression"),
+];
+
+/// Reads a founder GLB file.
+pub fn read_file(path: &Path) -> Result<MeshFile, GlbError> {
+    let len = std::fs::metadata(path)
+        .map_err(|e| GlbError::Invalid(format!("cannot read the file: {e}")))?
+        .len();
+    if len > MAX_GLB_BYTES {
+        return Err(GlbError::Invalid(format!(
+            "the file is {len} bytes, over the {} MiB limit",
+            MAX_GLB_BYTES >> 20
+        )));
+    }
+    let bytes =
+        std::fs::read(path).map_err(|e| GlbError::Invalid(format!("cannot read the file: {e}")))?;
+    read(&bytes)
+}
+
+/// Reads a founder GLB from bytes.
+pub fn read(bytes: &[u8]) -> Result<MeshFile, GlbError> {
+    check_container(bytes)?;
+    let gltf = gltf::Gltf::from_slice(bytes).map_err(|e| {
+        GlbError::Invalid(format!(
+            "not a valid glTF binary: {e} (re-export it from Blender as glTF Binary .glb)"
+        ))
+    })?;
+    let document = &gltf.document;
+    if document
+        .buffers()
+        .any(|b| !matches!(b.source(), gltf::buffer::Source::Bin))
+    {
+        return Err(GlbError::Invalid(
+            "it refers to external buffer files; kindred reads self-contained GLB files only (export as glTF Binary .glb)".into(),
+        ));
+    }
+    let blob = gltf.blob.as_deref().unwrap_or(&[]);
+    for buffer in document.buffers() {
+        if buffer.length() > blob.len() {
+            return Err(GlbError::Incomplete(format!(
+                "its binary chunk has {} bytes but the buffer needs {}",
+                blob.len(),
+                buffer.length()
+            )));
+        }
+    }
+    let mut meshes = document.meshes();
+    let mesh = meshes
+        .next()
+        .ok_or_else(|| GlbError::Invalid("it holds no mesh".into()))?;
+    if meshes.next().is_some() {
+        return Err(GlbError::Invalid(format!(
+            "it holds {} meshes; export one object per founder (Selected Objects only)",
+            document.meshes().count()
+        )));
+    }
+    let primitive_count = mesh.primitives().count();
+    if primitive_count > MAX_PRIMITIVES {
+        return Err(GlbError::Invalid(format!(
+            "it has {primitive_count} primitives, over the limit of {MAX_PRIMITIVES}"
+        )));
+    }
+    let total: usize = mesh
+        .primitives()
+        .map(|p| p.get(&gltf::Semantic::Positions).map_or(0, |a| a.count()))
+        .sum();
+    if total > MAX_VERTICES {
+        return Err(GlbError::Invalid(format!(
+            "it has {total} vertices, over the limit of {MAX_VERTICES}"
+        )));
+    }
+
+    let mut primitives = Vec::new();
+    let mut positions: Vec<Vec3> = Vec::with_capacity(total);
+    let mut normals: Vec<Vec3> = Vec::with_capacity(total);
+    let mut all_normals = true;
+    for (i, p) in mesh.primitives().enumerate() {
+        if p.mode() != gltf::mesh::Mode::Triangles {
+            return Err(GlbError::Invalid(format!(
+                "primitive {i} is {:?}, not triangles",
+                p.mode()
+            )));
+        }
+        let reader = p.reader(|b| (b.index() == 0).then_some(blob));
+        let start = positions.len();
+        let pos = reader
+            .read_positions()
+            .ok_or_else(|| GlbError::Invalid(format!("primitive {i} has no readable POSITION")))?;
+        positions.extend(pos.map(Vec3::from));
+        let count = positions.len() - start;
+        match reader.read_normals() {
+            Some(n) if all_normals => normals.extend(n.map(Vec3::from)),
+            _ => all_normals = false,
+        }
+        let uvs: Option<Vec<[f32; 2]>> = reader.read_tex_coords(0).map(|t| t.into_f32().collect());
+        if uvs.as_ref().is_some_and(|u| u.len() != count) {
+            return Err(GlbError::Invalid(format!(
+                "primitive {i} has a TEXCOORD_0 count that differs from POSITION"
+            )));
+        }
+        let indices: Vec<u32> = match reader.read_indices() {
+            Some(ix) => ix.into_u32().collect(),
+            None => (0..count as u32).collect(),
+        };
+        if let Some(bad) = indices.iter().find(|&&x| x as usize >= count) {
+            return Err(GlbError::Invalid(format!(
+                "primitive {i} has index {bad} beyond its {count} vertices"
+            )));
+        }
+        if indices.len() % 3 != 0 {
+            return Err(GlbError::Invalid(format!(
+                "primitive {i} has {} indices, not a multiple of 3",
+                indices.len()
+            )));
+        }
+        if positions[start..].iter().any(|v| !v.is_finite()) {
+            return Err(GlbError::Invalid(format!(
+                "primitive {i} has non-finite vertex positions"
+            )));
+        }
+        primitives.push(Primitive {
+            vertices: start..positions.len(),
+            indices,
+            uvs,
+            material: p.material().index(),
+        });
+    }
+    let materials = document.as_json().materials.clone();
+    Ok(MeshFile {
+        topology: Topology {
+            primitives,
+            materials,
+        },
+        positions,
+        normals: (all_normals && normals.iter().all(|n| n.is_finite())).then_some(normals),
+    })
+}
+
+/// Checks the GLB header and chunk layout and the required extensions,
+/// before any parsing that could misreport a truncated file.
+fn check_container(bytes: &[u8]) -> Result<(), GlbError> {
+    if bytes.len() < 12 {
+        if bytes.is_empty() || b"glTF".starts_with(&bytes[..bytes.len().min(4)]) {
+            return Err(GlbError::Incomplete(format!(
+                "the file has only {} bytes",
+                bytes.len()
+            )));
+        }
+        return Err(GlbError::Invalid(
+            "it is not a GLB file (export as glTF Binary .glb)".into(),
+        ));
+    }
+    if &bytes[..4] != b"glTF" {
+        return Err(GlbError::Invalid(
+            "it is not a GLB file: it does not start with 'glTF' (export as glTF Binary .glb)"
+                .into(),
+        ));
+    }
+    let word =
+        |at: usize| u32::from_le_bytes([bytes[at], bytes[at + 1], bytes[at + 2], bytes[at + 3]]);
+    let version = word(4);
+    if version != 2 {
+        return Err(GlbError::Invalid(format!(
+            "it is glTF version {version}; kindred reads glTF 2.0"
+        )));
+    }
+    let declared = word(8) as usize;
+    if declared > bytes.len() {
+        return Err(GlbError::Incomplete(format!(
+            "it is truncated: its header says {declared} bytes but it has {} (is it still being written?)",
+            bytes.len()
+        )));
+    }
+    if bytes.len() < 20 {
+        return Err(GlbError::Incomplete("it ends before its JSON chunk".into()));
+    }
+    let json_len = word(12) as usize;
+    if word(16) != 0x4E4F_534A || 20 + json_len > declared {
+        return Err(GlbError::Invalid(
+            "its first chunk is not a complete JSON chunk".into(),
+        ));
+    }
+    let value: serde_json::Value = serde_json::from_slice(&bytes[20..20 + json_len])
+        .map_err(|e| GlbError::Invalid(format!("its JSON chunk is not valid JSON: {e}")))?;
+    let listed = |key: &str| -> Vec<String> {
+        value
+            .get(key)
+            .and_then(|v| v.as_array())
+            .map(|a| {
+                a.iter()
+                    .filter_map(|x| x.as_str().map(String::from))
+                    .collect()
+            })
+            .unwrap_or_default()
+    };
+    let used: Vec<String> = listed("extensionsRequired")
+        .into_iter()
+        .chain(listed("extensionsUsed"))
+        .collect();
+    for (ext, what) in COMPRESSION {
+        if used.iter().any(|u| u == ext) {
+            return Err(GlbError::Invalid(format!(
+                "it uses {what} ({ext}), which changes vertex order and values; re-export from Blender with Compression off and without quantization"
+            )));
+        }
+    }
+    if let Some(other) = listed("extensionsRequired").first() {
+        return Err(GlbError::Invalid(format!(
+            "it requires the glTF extension {other}, which kindred does not support; re-export without it"
+        )));
+    }
+    Ok(())
+}
+
+/// What goes into one individual's GLB.
+pub struct GlbContent<'a> {
+    /// Topology and materials shared by every individual.
+    pub topology: &'a Topology,
+    /// Vertex positions, concatenated over primitives.
+    pub positions: &'a [Vec3],
+    /// Unit normals, concatenated over primitives.
+    pub normals: &'a [Vec3],
+    /// The node (and mesh) name: the individual's id.
+    pub name: &'a str,
+    /// Node extras, as a JSON value.
+    pub extras: &'a serde_json::Value,
+    /// Base colour overrides: `(material index, rgba)`.
+    pub colours: &'a [(usize, [f32; 4])],
+}
+
+/// Encodes one individual as a GLB into `out` (cleared first).
+pub fn write(content: &GlbContent<'_>, out: &mut Vec<u8>) {
+    let topology = content.topology;
+    let mut root = json::Root {
+        asset: json::Asset {
+            generator: Some(format!("kindred {}", env!("CARGO_PKG_VERSION"))),
+            version: "2.0".into(),
+            ..Default::default()
+        },
+        ..Default::default()
+    };
+    let mut bin: Vec<u8> = Vec::new();
+    let buffer = json::Index::<json::Buffer>::new(0);
+
+    let push_view =
+        |root: &mut json::Root, bin: &mut Vec<u8>, bytes: &[u8], target: json::buffer::Target| {
+            while bin.len() % 4 != 0 {
+                bin.push(0);
+            }
+            let offset = bin.len();
+            bin.extend_from_slice(bytes);
+            root.push(json::buffer::View {
+                buffer,
+                byte_length: USize64::from(bytes.len()),
+                byte_offset: Some(USize64::from(offset)),
+                byte_stride: None,
+                extensions: None,
+                extras: Default::default(),
+                name: None,
+                target: Some(Valid(target)),
+            })
+        };
+    let accessor = |root: &mut json::Root,
+                    view: json::Index<json::buffer::View>,
+                    count: usize,
+                    component: json::accessor::ComponentType,
+                    type_: json::accessor::Type,
+                    bounds: Option<(serde_json::Value, serde_json::Value)>| {
+        let (min, max) = bounds.unzip();
+        root.push(json::Accessor {
+            buffer_view: Some(view),
+            byte_offset: Some(USize64(0)),
+            count: USize64::from(count),
+            component_type: Valid(json::accessor::GenericComponentType(component)),
+            extensions: None,
+            extras: Default::default(),
+            type_: Valid(type_),
+            min,
+            max,
+            name: None,
+            normalized: false,
+            sparse: None,
+        })
+    };
+
+    let mut primitives = Vec::new();
+    let mut scratch: Vec<u8> = Vec::new();
+    for p in &topology.primitives {
+        let range = p.vertices.clone();
+        let positions = &content.positions[range.clone()];
+        scratch.clear();
+        let (mut lo, mut hi) = (Vec3::splat(f32::INFINITY), Vec3::splat(f32::NEG_INFINITY));
+        for v in positions {
+            lo = lo.min(*v);
+            hi = hi.max(*v);
+            scratch.extend(v.to_array().iter().flat_map(|c| c.to_le_bytes()));
+        }
+        let view = push_view(
+            &mut root,
+            &mut bin,
+            &scratch,
+            json::buffer::Target::ArrayBuffer,
+        );
+        let bounds = (
+            serde_json::json!(lo.to_array()),
+            serde_json::json!(hi.to_array()),
+        );
+        let pos = accessor(
+            &mut root,
+            view,
+            positions.len(),
+            json::accessor::ComponentType::F32,
+            json::accessor::Type::Vec3,
+            Some(bounds),
+        );
+
+        scratch.clear();
+        for n in &content.normals[range.clone()] {
+            scratch.extend(n.to_array().iter().flat_map(|c| c.to_le_bytes()));
+        }
+        let view = push_view(
+            &mut root,
+            &mut bin,
+            &scratch,
+            json::buffer::Target::ArrayBuffer,
+        );
+        let nor = accessor(
+            &mut root,
+            view,
+            positions.len(),
+            json::accessor::ComponentType::F32,
+            json::accessor::Type::Vec3,
+            None,
+        );
+
+        let mut attributes = std::collections::BTreeMap::new();
+        attributes.insert(Valid(json::mesh::Semantic::Positions), pos);
+        attributes.insert(Valid(json::mesh::Semantic::Normals), nor);
+        if let Some(uvs) = &p.uvs {
+            scratch.clear();
+            for uv in uvs {
+                scratch.extend(uv.iter().flat_map(|c| c.to_le_bytes()));
+            }
+            let view = push_view(
+                &mut root,
+                &mut bin,
+                &scratch,
+                json::buffer::Target::ArrayBuffer,
+            );
+            let tex = accessor(
+                &mut root,
+                view,
+                uvs.len(),
+                json::accessor::ComponentType::F32,
+                json::accessor::Type::Vec2,
+                None,
+            );
+            attributes.insert(Valid(json::mesh::Semantic::TexCoords(0)), tex);
+        }
+
+        scratch.clear();
+        let small = positions.len() <= usize::from(u16::MAX);
+        for &i in &p.indices {
+            if small {
+                scratch.extend((i as u16).to_le_bytes());
+            } else {
+                scratch.extend(i.to_le_bytes());
+            }
+        }
+        let view = push_view(
+            &mut root,
+            &mut bin,
+            &scratch,
+            json::buffer::Target::ElementArrayBuffer,
+        );
+        let component = if small {
+            json::accessor::ComponentType::U16
+        } else {
+            json::accessor::ComponentType::U32
+        };
+        let indices = accessor(
+            &mut root,
+            view,
+            p.indices.len(),
+            component,
+            json::accessor::Type::Scalar,
+            None,
+        );
+
+        primitives.push(json::mesh::Primitive {
+            attributes,
+            extensions: None,
+            extras: Default::default(),
+            indices: Some(indices),
+            material: p.material.map(|m| json::Index::new(m as u32)),
+            mode: Valid(json::mesh::Mode::Triangles),
+            targets: None,
+        });
+    }
+    while bin.len() % 4 != 0 {
+        bin.push(0);
+    }
+    root.buffers.push(json::Buffer {
+        byte_length: USize64::from(bin.len()),
+        extensions: None,
+        extras: Default::default(),
+        name: None,
+        uri: None,
+    });
+
+    root.materials = topology.materials.iter().map(untextured).collect();
+    for &(m, rgba) in content.colours {
+        if let Some(material) = root.materials.get_mut(m) {
+            material.pbr_metallic_roughness.base_color_factor =
+                json::material::PbrBaseColorFactor(rgba);
+        }
+    }
+
+    let mesh = root.push(json::Mesh {
+        extensions: None,
+        extras: Default::default(),
+        name: Some(content.name.to_string()),
+        primitives,
+        weights: None,
+    });
+    let extras = serde_json::value::to_raw_value(content.extras).ok();
+    let node = root.push(json::Node {
+        mesh: Some(mesh),
+        name: Some(content.name.to_string()),
+        extras,
+        ..Default::default()
+    });
+    let scene = root.push(json::Scene {
+        extensions: None,
+        extras: Default::default(),
+        name: None,
+        nodes: vec![node],
+    });
+    root.scene = Some(scene);
+
+    let json_bytes = json::serialize::to_vec(&root).unwrap_or_default();
+    let glb = gltf::binary::Glb {
+        header: gltf::binary::Header {
+            magic: *b"glTF",
+            version: 2,
+            length: 0,
+        },
+        json: Cow::Owned(json_bytes),
+        bin: Some(Cow::Owned(bin)),
+    };
+    out.clear();
+    // Writing to a Vec cannot fail.
+    let _ = glb.to_writer(&mut *out);
+}
+
+/// A founder's material without textures (kindred writes no images) and
+/// without extensions that would refer to them.
+fn untextured(m: &json::Material) -> json::Material {
+    let mut m = m.clone();
+    m.pbr_metallic_roughness.base_color_texture = None;
+    m.pbr_metallic_roughness.metallic_roughness_texture = None;
+    m.pbr_metallic_roughness.extensions = None;
+    m.normal_texture = None;
+    m.occlusion_texture = None;
+    m.emissive_texture = None;
+    m.extensions = None;
+    m
+}
