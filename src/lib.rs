@@ -13,6 +13,7 @@
 //! - [`describe`]: how genotypes and phenotypes are named in outputs;
 //! - [`commands`]: the subcommands over validated options.
 
+pub mod blender;
 pub mod build;
 pub mod commands;
 pub mod config;

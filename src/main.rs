@@ -43,6 +43,20 @@ enum Command {
         #[arg(long, short)]
         quiet: bool,
     },
+    /// Import a run's output into Blender as a family tree (.blend, optional PNG).
+    Tree {
+        /// The output folder of `kindred run` (holding manifest.json).
+        output: PathBuf,
+        /// Where to save the .blend (default: OUTPUT/tree.blend).
+        #[arg(long)]
+        blend: Option<PathBuf>,
+        /// Render a PNG preview here.
+        #[arg(long)]
+        render: Option<PathBuf>,
+        /// The Blender executable (default: $KINDRED_BLENDER, then `blender` on PATH).
+        #[arg(long)]
+        blender: Option<PathBuf>,
+    },
     /// Validate a lineage and its meshes and report every problem.
     Check {
         /// The lineage TOML.
@@ -87,6 +101,11 @@ fn main() -> ExitCode {
             jobs,
             quiet,
         } => run(&lineage, out, jobs, quiet),
+        Command::Tree { output, blend, render, blender } => {
+            kindred::blender::tree(&kindred::blender::TreeOptions { output, blend, render, blender }).map(|blend| {
+                eprintln!("saved {}", blend.display());
+            })
+        }
         Command::Check { lineage } => commands::check(&lineage, &mut out),
         Command::Cross {
             lineage,

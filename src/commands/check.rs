@@ -16,15 +16,19 @@ pub fn check(path: &Path, out: &mut dyn Write) -> Result<()> {
         .count();
     let generations = pedigree.generation.iter().max().map_or(0, |g| g + 1);
     let mut text = format!(
-        "{}: lineage '{}' is valid: {} founders, {} children, {} couples, {generations} generations; genome of {} genes on {} chromosomes ({:?} crossover)\n",
+        "{}: lineage '{}' is valid: {} founders, {} children, {} couples, {generations} generation{}; genome of {} genes on {} chromosomes ({} crossover)\n",
         path.display(),
         lineage.name,
         founders,
         pedigree.persons.len() - founders,
         pedigree.couples.len(),
+        if generations == 1 { "" } else { "s" },
         lineage.genome.len(),
         lineage.genome.chromosomes.len(),
-        lineage.genome.crossover,
+        match lineage.genome.crossover {
+            crate::genetics::CrossoverModel::Uniform => "uniform",
+            crate::genetics::CrossoverModel::Map => "map",
+        },
     );
     for w in &lineage.warnings {
         text.push_str(&format!("warning: {w}\n"));

@@ -110,7 +110,7 @@ pub fn parse_genome(path: &Path, text: &str) -> Result<Genome, Vec<Problem>> {
                 }
                 *l.get_ref()
             }
-            None => last.max(DEFAULT_LENGTH_CM).min(MAX_LENGTH_CM),
+            None => last.clamp(DEFAULT_LENGTH_CM, MAX_LENGTH_CM),
         };
         let start = genes.len();
         for (i, name) in spec.genes.iter().enumerate() {

@@ -486,17 +486,17 @@ impl Validator<'_> {
             ] {
                 for name in list {
                     let field = format!("founder \"{id}\".{field}");
-                    if let Some(g) = self.shape_gene(genome, name, &field) {
-                        if declared.insert(g, dominant).is_some_and(|d| d != dominant) {
-                            self.report(
-                                name.span(),
-                                field,
-                                format!(
-                                    "'{}' is listed as both dominant and recessive",
-                                    name.get_ref()
-                                ),
-                            );
-                        }
+                    if let Some(g) = self.shape_gene(genome, name, &field)
+                        && declared.insert(g, dominant).is_some_and(|d| d != dominant)
+                    {
+                        self.report(
+                            name.span(),
+                            field,
+                            format!(
+                                "'{}' is listed as both dominant and recessive",
+                                name.get_ref()
+                            ),
+                        );
                     }
                 }
             }

@@ -229,8 +229,8 @@ fn breeding_order(
             break;
         }
     }
-    for p in 0..n {
-        if !done[p] && is_own_ancestor(p, couples, parents) {
+    for (p, &done) in done.iter().enumerate() {
+        if !done && is_own_ancestor(p, couples, parents) {
             errors.push(PedigreeError::OwnAncestor { person: p });
         }
     }

@@ -156,7 +156,7 @@ pub fn read(bytes: &[u8]) -> Result<MeshFile, GlbError> {
                 "primitive {i} has index {bad} beyond its {count} vertices"
             )));
         }
-        if indices.len() % 3 != 0 {
+        if !indices.len().is_multiple_of(3) {
             return Err(GlbError::Invalid(format!(
                 "primitive {i} has {} indices, not a multiple of 3",
                 indices.len()
@@ -293,7 +293,7 @@ pub fn write(content: &GlbContent<'_>, out: &mut Vec<u8>) {
 
     let push_view =
         |root: &mut json::Root, bin: &mut Vec<u8>, bytes: &[u8], target: json::buffer::Target| {
-            while bin.len() % 4 != 0 {
+            while !bin.len().is_multiple_of(4) {
                 bin.push(0);
             }
             let offset = bin.len();
@@ -446,7 +446,7 @@ pub fn write(content: &GlbContent<'_>, out: &mut Vec<u8>) {
             targets: None,
         });
     }
-    while bin.len() % 4 != 0 {
+    while !bin.len().is_multiple_of(4) {
         bin.push(0);
     }
     root.buffers.push(json::Buffer {

@@ -1,0 +1,100 @@
+//! Calling Blender for the family-tree step.
+//!
+//! The tree script (`blender_scripts/kindred_tree.py`) is built into the
+//! binary, so `kindred tree` works wherever kindred is installed: it is
+//! written to a temporary file and run with
+//! `blender --background --factory-startup --python-exit-code 1 --python SCRIPT -- ARGS`.
+
+use std::path::{Path, PathBuf};
+use std::process::Command;
+
+use crate::error::{Error, Result};
+
+/// The tree script, as shipped in `blender_scripts/`.
+pub const TREE_SCRIPT: &str = include_str!("../blender_scripts/kindred_tree.py");
+
+/// Environment variable naming the Blender executable.
+pub const BLENDER_ENV: &str = "KINDRED_BLENDER";
+
+/// What the tree step makes.
+#[derive(Clone, Debug, Default)]
+pub struct TreeOptions {
+    /// The output folder of a run (holding `manifest.json`).
+    pub output: PathBuf,
+    /// Where to save the `.blend` (default: `<output>/tree.blend`).
+    pub blend: Option<PathBuf>,
+    /// Where to render a PNG preview, if wanted.
+    pub render: Option<PathBuf>,
+    /// The Blender executable (default: `$KINDRED_BLENDER`, then `blender` on `PATH`).
+    pub blender: Option<PathBuf>,
+}
+
+/// Finds Blender: the explicit path, `$KINDRED_BLENDER`, or `blender` on `PATH`.
+pub fn find_blender(explicit: Option<&Path>) -> Result<PathBuf> {
+    let candidate = explicit
+        .map(Path::to_path_buf)
+        .or_else(|| std::env::var_os(BLENDER_ENV).map(PathBuf::from))
+        .unwrap_or_else(|| PathBuf::from("blender"));
+    if candidate.components().count() > 1 {
+        return if candidate.is_file() {
+            Ok(candidate)
+        } else {
+            Err(Error::Tool(format!("Blender was not found at {}; install Blender or fix --blender", candidate.display())))
+        };
+    }
+    let path = std::env::var_os("PATH").unwrap_or_default();
+    std::env::split_paths(&path)
+        .map(|dir| dir.join(&candidate))
+        .find(|p| p.is_file())
+        .ok_or_else(|| {
+            Error::Tool(format!(
+                "Blender is not installed (no `{}` on PATH); install it (e.g. `apt-get install blender`) or pass --blender PATH or set {BLENDER_ENV}",
+                candidate.display()
+            ))
+        })
+}
+
+/// Runs the tree script on a run's output folder.
+pub fn tree(options: &TreeOptions) -> Result<PathBuf> {
+    let blender = find_blender(options.blender.as_deref())?;
+    let manifest = options.output.join(crate::output::MANIFEST);
+    if !manifest.is_file() {
+        return Err(Error::Usage(format!("{} does not exist; run `kindred run` first", manifest.display())));
+    }
+    let blend = options.blend.clone().unwrap_or_else(|| options.output.join("tree.blend"));
+    let script_dir = tempfile_dir()?;
+    let script = script_dir.join("kindred_tree.py");
+    std::fs::write(&script, TREE_SCRIPT).map_err(|e| Error::io("write", &script, e))?;
+    let mut command = Command::new(&blender);
+    command
+        .args(["--background", "--factory-startup", "--python-exit-code", "1", "--python"])
+        .arg(&script)
+        .arg("--")
+        .arg(&manifest)
+        .arg("--blend")
+        .arg(&blend);
+    if let Some(png) = &options.render {
+        command.arg("--render").arg(png);
+    }
+    let output = command.output();
+    let _ = std::fs::remove_dir_all(&script_dir);
+    let output = output.map_err(|e| Error::Tool(format!("cannot start {}: {e}", blender.display())))?;
+    if !output.status.success() {
+        let stderr = String::from_utf8_lossy(&output.stderr);
+        let reason = stderr
+            .lines()
+            .rev()
+            .find(|l| l.contains("kindred_tree: error"))
+            .or_else(|| stderr.lines().rev().find(|l| !l.trim().is_empty()))
+            .unwrap_or("no message");
+        return Err(Error::Tool(format!("Blender failed on {} ({}): {reason}", manifest.display(), output.status)));
+    }
+    Ok(blend)
+}
+
+/// A fresh private folder for the script.
+fn tempfile_dir() -> Result<PathBuf> {
+    let dir = std::env::temp_dir().join(format!("kindred-tree-{}-{:x}", std::process::id(), rand::random::<u64>()));
+    std::fs::create_dir_all(&dir).map_err(|e| Error::io("create", &dir, e))?;
+    Ok(dir)
+}

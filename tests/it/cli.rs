@@ -1,0 +1,378 @@
+//! Golden tests of the real `kindred` binary: stdout, stderr and exit codes.
+//!
+//! The binary runs in the repository root with relative paths, so outputs
+//! hold no machine-specific paths. `KINDRED_BLESS=1` rewrites the goldens.
+
+use assert_cmd::Command;
+
+use crate::support::{golden, root};
+
+struct Run {
+    code: i32,
+    stdout: String,
+    stderr: String,
+}
+
+fn kindred(args: &[&str]) -> Run {
+    let output = Command::cargo_bin("kindred")
+        .expect("the kindred binary is built")
+        .current_dir(root())
+        .args(args)
+        .output()
+        .expect("kindred runs");
+    Run {
+        code: output.status.code().expect("exited, not killed"),
+        stdout: String::from_utf8(output.stdout).expect("utf-8 stdout"),
+        stderr: String::from_utf8(output.stderr).expect("utf-8 stderr"),
+    }
+}
+
+/// Runs a command that must succeed and compares its stdout with a golden.
+fn good(name: &str, args: &[&str]) -> String {
+    let run = kindred(args);
+    assert_eq!(run.code, 0, "kindred {args:?} failed: {}", run.stderr);
+    assert_eq!(run.stderr, "", "kindred {args:?} wrote to stderr");
+    golden(name, &run.stdout);
+    run.stdout
+}
+
+/// Runs a command that must fail with `code` and compares stderr with a golden.
+fn bad(name: &str, args: &[&str], code: i32) -> String {
+    let run = kindred(args);
+    assert_eq!(
+        run.code, code,
+        "kindred {args:?}: exit code; stderr: {}",
+        run.stderr
+    );
+    assert_eq!(
+        run.stdout, "",
+        "kindred {args:?}: nothing on stdout on failure"
+    );
+    golden(name, &run.stderr);
+    run.stderr
+}
+
+const MENDEL: &str = "tests/lineages/mendel.toml";
+
+#[test]
+fn cross_table() {
+    let out = good(
+        "cross_mendel.txt",
+        &[
+            "cross",
+            MENDEL,
+            "--father",
+            "f1_son",
+            "--mother",
+            "f1_daughter",
+            "--count",
+            "10000",
+        ],
+    );
+    assert!(out.starts_with("f1_son x f1_daughter: 10000 children"));
+}
+
+#[test]
+fn cross_json_is_one_object_per_child_and_deterministic() {
+    let args = [
+        "cross",
+        MENDEL,
+        "--father",
+        "f1_son",
+        "--mother",
+        "f1_daughter",
+        "--count",
+        "20",
+        "--json",
+    ];
+    let out = good("cross_mendel.jsonl", &args);
+    assert_eq!(out.lines().count(), 20);
+    for line in out.lines() {
+        let v: serde_json::Value = serde_json::from_str(line).expect("a JSON line");
+        for key in ["sex", "genotype", "phenotype"] {
+            assert!(v.get(key).is_some(), "{key} in {line}");
+        }
+    }
+    // Same inputs and seed: byte-identical output.
+    assert_eq!(kindred(&args).stdout, out);
+    // A larger run is identical too (not only the golden's 20 lines).
+    let mut big = args.to_vec();
+    big[7] = "2000";
+    assert_eq!(kindred(&big).stdout, kindred(&big).stdout);
+}
+
+#[test]
+fn inspect_f2() {
+    let out = good("inspect_mendel_f2_a.txt", &["inspect", MENDEL, "f2_a"]);
+    assert!(out.contains("carries hidden"));
+}
+
+#[test]
+fn check_good_lineages() {
+    good("check_mendel.txt", &["check", MENDEL]);
+    good("check_hidden.txt", &["check", "tests/lineages/hidden.toml"]);
+}
+
+/// The row of `gene` in an inspect report: `[gene, paternal.., maternal.., expressed]`.
+fn row<'a>(report: &'a str, gene: &str) -> &'a str {
+    report
+        .lines()
+        .find(|l| l.split_whitespace().next() == Some(gene))
+        .unwrap_or_else(|| panic!("no row for {gene} in\n{report}"))
+}
+
+fn expressed(report: &str, gene: &str) -> String {
+    row(report, gene)
+        .split_whitespace()
+        .last()
+        .expect("expressed column")
+        .to_string()
+}
+
+fn hidden_section(report: &str) -> Vec<&str> {
+    report
+        .split("\ncarries hidden\n")
+        .nth(1)
+        .expect("a carries hidden section")
+        .lines()
+        .map(str::trim)
+        .collect()
+}
+
+#[test]
+fn a_recessive_hidden_in_every_f1_returns_in_the_f2() {
+    let lineage = "tests/lineages/hidden.toml";
+    for id in ["f1_a", "f1_b", "f1_c", "f1_d"] {
+        let report = kindred(&["inspect", lineage, id]).stdout;
+        assert!(
+            hidden_section(&report).contains(&"chin_width: p (recessive)"),
+            "{id} carries p's chin hidden:\n{report}"
+        );
+        assert_eq!(expressed(&report, "chin_width"), "q", "{id} shows q's chin");
+    }
+    golden(
+        "inspect_hidden_f1_a.txt",
+        &kindred(&["inspect", lineage, "f1_a"]).stdout,
+    );
+
+    let mut shows_p = Vec::new();
+    for i in 1..=40 {
+        let id = format!("f2_{i:02}");
+        let report = kindred(&["inspect", lineage, &id]).stdout;
+        match expressed(&report, "chin_width").as_str() {
+            "p" => {
+                // Homozygous p/p, each copy through an F1 parent from p.
+                let r = row(&report, "chin_width");
+                assert!(
+                    r.contains("p via f1_a < p") && r.contains("p via f1_b < p"),
+                    "{r}"
+                );
+                assert!(
+                    !hidden_section(&report)
+                        .iter()
+                        .any(|h| h.starts_with("chin_width"))
+                );
+                shows_p.push(id);
+            }
+            "q" => {}
+            other => panic!("{id}: chin_width expressed as {other}"),
+        }
+    }
+    // Expected 10 of 40 (the fraction over many seeds is tested in genetics).
+    assert!(
+        (4..=18).contains(&shows_p.len()),
+        "F2 showing p's chin: {shows_p:?}"
+    );
+    golden(
+        "inspect_hidden_f2_p.txt",
+        &kindred(&["inspect", lineage, &shows_p[0]]).stdout,
+    );
+}
+
+// ---------------------------------------------------------------- bad input
+
+const LINEAGE_ERROR: i32 = 3;
+const USAGE_ERROR: i32 = 2;
+
+/// Checks a bad lineage: exit 3, a golden stderr, and that the message names
+/// `file:line:column` and the `field`.
+fn bad_lineage(fixture: &str, file: &str, line_col: &str, field: &str) {
+    let path = format!("tests/lineages/bad/{fixture}.toml");
+    for command in [
+        vec!["check", path.as_str()],
+        vec!["inspect", path.as_str(), "x"],
+    ] {
+        let stderr = bad(&format!("bad/{fixture}.txt"), &command, LINEAGE_ERROR);
+        let located = format!("tests/lineages/bad/{file}:{line_col}: ");
+        assert!(
+            stderr.starts_with(&format!("error: {located}")),
+            "{fixture}: the message starts with {located}:\n{stderr}"
+        );
+        assert!(
+            stderr.contains(field),
+            "{fixture}: names the field {field}:\n{stderr}"
+        );
+    }
+}
+
+#[test]
+fn bad_toml_syntax() {
+    bad_lineage(
+        "syntax_error",
+        "syntax_error.toml",
+        "5:31",
+        "unclosed array",
+    );
+}
+
+#[test]
+fn bad_unknown_gene() {
+    bad_lineage(
+        "unknown_gene",
+        "unknown_gene.toml",
+        "10:13",
+        "founder \"tall\".dominant: 'statur'",
+    );
+}
+
+#[test]
+fn bad_gene_on_two_chromosomes() {
+    bad_lineage(
+        "gene_on_two_chromosomes",
+        "two_chromosomes_genome.toml",
+        "12:10",
+        "chromosome[1].genes: gene 'stature' is already on chromosome '1'",
+    );
+}
+
+#[test]
+fn bad_gene_on_no_chromosome() {
+    bad_lineage(
+        "gene_on_no_chromosome",
+        "no_chromosome_genome.toml",
+        "4:1",
+        "gene.chin: gene 'chin' is on no chromosome",
+    );
+}
+
+#[test]
+fn bad_own_ancestor() {
+    bad_lineage(
+        "own_ancestor",
+        "own_ancestor.toml",
+        "20:20",
+        "their own ancestor",
+    );
+}
+
+#[test]
+fn bad_female_father() {
+    bad_lineage(
+        "female_father",
+        "female_father.toml",
+        "18:10",
+        "couple[0].father: 'eve' is female",
+    );
+}
+
+#[test]
+fn bad_unknown_field() {
+    bad_lineage("unknown_field", "unknown_field.toml", "11:1", "`dominnat`");
+}
+
+#[test]
+fn bad_undefined_individual() {
+    bad_lineage(
+        "undefined_individual",
+        "undefined_individual.toml",
+        "14:10",
+        "couple[0].mother: 'eva' is not defined",
+    );
+}
+
+#[test]
+fn bad_duplicated_id() {
+    bad_lineage(
+        "duplicate_id",
+        "duplicate_id.toml",
+        "20:37",
+        "id: 'adam' is already defined on line 8",
+    );
+}
+
+#[test]
+fn bad_palette_length() {
+    bad_lineage(
+        "palette_length",
+        "palette_length.toml",
+        "8:8",
+        "palette.skin: the palette has 3 colours but needs 5",
+    );
+}
+
+#[test]
+fn bad_founder_missing_a_colour_gene() {
+    bad_lineage(
+        "missing_colour",
+        "missing_colour.toml",
+        "8:6",
+        "founder \"adam\".colour.skin_2: founder 'adam' has no alleles for colour gene 'skin_2'",
+    );
+}
+
+#[test]
+fn usage_errors_exit_2() {
+    let stderr = bad(
+        "usage_female_father.txt",
+        &[
+            "cross",
+            MENDEL,
+            "--father",
+            "f1_daughter",
+            "--mother",
+            "f1_son",
+        ],
+        USAGE_ERROR,
+    );
+    assert!(
+        stderr.contains("--father 'f1_daughter' is female"),
+        "{stderr}"
+    );
+    bad(
+        "usage_unknown_individual.txt",
+        &["inspect", MENDEL, "nobody"],
+        USAGE_ERROR,
+    );
+    bad(
+        "usage_zero_count.txt",
+        &[
+            "cross",
+            MENDEL,
+            "--father",
+            "f1_son",
+            "--mother",
+            "f1_daughter",
+            "--count",
+            "0",
+        ],
+        USAGE_ERROR,
+    );
+    // clap's own usage errors share the code.
+    assert_eq!(kindred(&["cross", MENDEL]).code, USAGE_ERROR);
+}
+
+#[test]
+fn golden_mismatch_fails_with_a_diff() {
+    if std::env::var_os("KINDRED_BLESS").is_some() {
+        return;
+    }
+    let result = std::panic::catch_unwind(|| golden("check_mendel.txt", "something else\n"));
+    let message = *result
+        .expect_err("a different output fails")
+        .downcast::<String>()
+        .expect("a message");
+    assert!(
+        message.contains("KINDRED_BLESS=1") && message.contains("+ something else"),
+        "{message}"
+    );
+}
