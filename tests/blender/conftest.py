@@ -187,10 +187,10 @@ _rust_runs = {}
 
 
 def rust_lineage(name, request, tmp_path_factory):
-    """Run `kindred run examples/<name>/lineage.toml --out <tmp>` (once per session)."""
+    """Run `kindred run examples/<name>.toml --out <tmp>` (once per session)."""
     if name in _rust_runs:
         return _rust_runs[name]
-    toml = REPO / "examples" / name / "lineage.toml"
+    toml = REPO / "examples" / f"{name}.toml"
     if not toml.is_file():
         pytest.fail("%s not found: the example lineage is not written yet" % toml)
     kindred_bin = request.getfixturevalue("kindred_bin")
