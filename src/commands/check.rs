@@ -3,11 +3,13 @@
 use std::io::Write;
 use std::path::Path;
 
+use crate::build::{load_assets, mesh_error, model};
 use crate::config;
 use crate::error::{Error, Result};
 
-/// Loads and checks the lineage at `path`; on success writes a summary and
-/// the warnings, on failure returns every problem.
+/// Loads and checks the lineage at `path` and its meshes; on success writes
+/// a summary, the warnings and how much founder variation no gene covers; on
+/// failure returns every problem.
 pub fn check(path: &Path, out: &mut dyn Write) -> Result<()> {
     let lineage = config::load(path)?;
     let pedigree = &lineage.pedigree;
@@ -32,6 +34,18 @@ pub fn check(path: &Path, out: &mut dyn Write) -> Result<()> {
     );
     for w in &lineage.warnings {
         text.push_str(&format!("warning: {w}\n"));
+    }
+    if lineage.meshes.iter().any(Option::is_some) {
+        let assets = load_assets(&lineage).map_err(mesh_error)?;
+        let model = model(&lineage, &assets)?;
+        text.push_str(&format!(
+            "meshes: {} founders share one topology ({} vertices in {} primitives); {:.1}% of the founders' variation lies where no gene's region reaches{}\n",
+            assets.founders.len(),
+            model.vertex_count(),
+            model.topology.primitives.len(),
+            100.0 * model.uncovered,
+            if model.uncovered > 0.001 { " (add a `rest = true` region to inherit it)" } else { "" },
+        ));
     }
     out.write_all(text.as_bytes())
         .map_err(|e| Error::io("write", Path::new("<stdout>"), e))
