@@ -265,7 +265,7 @@ def main():
         "# about the pelvis, so the eyes are at y ~ %.3f and the feet at y ~ %.3f)." % (eye_y, B[:, 1].min()),
         "# Landmarks are anthropometric points (Farkas' names, _l/_r = the body's left/right) taken",
         "# from the mean of the six macro founders; kindred snaps each position to the nearest",
-        "# vertex of its mean founder mesh. Each zone is the union of spheres of `radius` metres",
+        "# vertex of the mean of its female and male averages. Each zone is the union of spheres of `radius` metres",
         "# around its landmarks with the linear falloff (R - d) / R. body_shape takes the rest.",
         "# How each point was picked (profile = front-most midline vertex per 2 mm of height;",
         "# \"target\" = the vertices a MakeHuman detail target moves):",

@@ -3,3 +3,4 @@
 mod cli;
 mod genetics;
 mod support;
+mod tree;
