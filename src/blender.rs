@@ -39,7 +39,10 @@ pub fn find_blender(explicit: Option<&Path>) -> Result<PathBuf> {
         return if candidate.is_file() {
             Ok(candidate)
         } else {
-            Err(Error::Tool(format!("Blender was not found at {}; install Blender or fix --blender", candidate.display())))
+            Err(Error::Tool(format!(
+                "Blender was not found at {}; install Blender or fix --blender",
+                candidate.display()
+            )))
         };
     }
     let path = std::env::var_os("PATH").unwrap_or_default();
@@ -59,15 +62,27 @@ pub fn tree(options: &TreeOptions) -> Result<PathBuf> {
     let blender = find_blender(options.blender.as_deref())?;
     let manifest = options.output.join(crate::output::MANIFEST);
     if !manifest.is_file() {
-        return Err(Error::Usage(format!("{} does not exist; run `kindred run` first", manifest.display())));
+        return Err(Error::Usage(format!(
+            "{} does not exist; run `kindred run` first",
+            manifest.display()
+        )));
     }
-    let blend = options.blend.clone().unwrap_or_else(|| options.output.join("tree.blend"));
+    let blend = options
+        .blend
+        .clone()
+        .unwrap_or_else(|| options.output.join("tree.blend"));
     let script_dir = tempfile_dir()?;
     let script = script_dir.join("kindred_tree.py");
     std::fs::write(&script, TREE_SCRIPT).map_err(|e| Error::io("write", &script, e))?;
     let mut command = Command::new(&blender);
     command
-        .args(["--background", "--factory-startup", "--python-exit-code", "1", "--python"])
+        .args([
+            "--background",
+            "--factory-startup",
+            "--python-exit-code",
+            "1",
+            "--python",
+        ])
         .arg(&script)
         .arg("--")
         .arg(&manifest)
@@ -78,7 +93,8 @@ pub fn tree(options: &TreeOptions) -> Result<PathBuf> {
     }
     let output = command.output();
     let _ = std::fs::remove_dir_all(&script_dir);
-    let output = output.map_err(|e| Error::Tool(format!("cannot start {}: {e}", blender.display())))?;
+    let output =
+        output.map_err(|e| Error::Tool(format!("cannot start {}: {e}", blender.display())))?;
     if !output.status.success() {
         let stderr = String::from_utf8_lossy(&output.stderr);
         let reason = stderr
@@ -87,14 +103,22 @@ pub fn tree(options: &TreeOptions) -> Result<PathBuf> {
             .find(|l| l.contains("kindred_tree: error"))
             .or_else(|| stderr.lines().rev().find(|l| !l.trim().is_empty()))
             .unwrap_or("no message");
-        return Err(Error::Tool(format!("Blender failed on {} ({}): {reason}", manifest.display(), output.status)));
+        return Err(Error::Tool(format!(
+            "Blender failed on {} ({}): {reason}",
+            manifest.display(),
+            output.status
+        )));
     }
     Ok(blend)
 }
 
 /// A fresh private folder for the script.
 fn tempfile_dir() -> Result<PathBuf> {
-    let dir = std::env::temp_dir().join(format!("kindred-tree-{}-{:x}", std::process::id(), rand::random::<u64>()));
+    let dir = std::env::temp_dir().join(format!(
+        "kindred-tree-{}-{:x}",
+        std::process::id(),
+        rand::random::<u64>()
+    ));
     std::fs::create_dir_all(&dir).map_err(|e| Error::io("create", &dir, e))?;
     Ok(dir)
 }
