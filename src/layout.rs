@@ -31,6 +31,7 @@ pub fn layout(pedigree: &Pedigree) -> Vec<[f64; 2]> {
     let parent_midpoint =
         |x: &[f64], p: usize| pedigree.parents_of(p).map(|(f, m)| (x[f] + x[m]) / 2.0);
 
+    let mut row_units: Vec<Vec<Vec<usize>>> = Vec::new();
     for row in 0..rows {
         let members: Vec<usize> = (0..n).filter(|&p| pedigree.generation[p] == row).collect();
         // Units: connected components of marriages within the row.
@@ -98,13 +99,47 @@ pub fn layout(pedigree: &Pedigree) -> Vec<[f64; 2]> {
             }
             next_free = start + width + UNIT_GAP;
         }
+        row_units.push(units);
     }
+    centre_parents(pedigree, &row_units, &mut x);
     // Start the tree at x = 0.
     let min = x.iter().copied().fold(f64::INFINITY, f64::min);
     let shift = if min.is_finite() { min } else { 0.0 };
     (0..n)
         .map(|p| [x[p] - shift, f64::from(pedigree.generation[p])])
         .collect()
+}
+
+/// Bottom-up pass: moves each unit of parents right, towards the middle of
+/// its children, as far as the next unit of its row allows. Children pushed
+/// right by a crowded row so get their parents back above them; only moving
+/// right keeps every row's order and spacing.
+fn centre_parents(pedigree: &Pedigree, row_units: &[Vec<Vec<usize>>], x: &mut [f64]) {
+    for units in row_units.iter().rev().skip(1) {
+        let mut order: Vec<&Vec<usize>> = units.iter().collect();
+        order.sort_by(|a, b| x[a[0]].total_cmp(&x[b[0]]));
+        let mut limit = f64::INFINITY;
+        for unit in order.into_iter().rev() {
+            let children: Vec<f64> = pedigree
+                .couples
+                .iter()
+                .filter(|c| unit.contains(&c.father) || unit.contains(&c.mother))
+                .flat_map(|c| c.children.iter().map(|&ch| x[ch]))
+                .collect();
+            let first = x[unit[0]];
+            let last = first + (unit.len() as f64 - 1.0);
+            if !children.is_empty() {
+                let wanted =
+                    children.iter().sum::<f64>() / children.len() as f64 - (last - first) / 2.0;
+                let room = limit - UNIT_GAP - 1.0 - last;
+                let shift = (wanted - first).min(room).max(0.0);
+                for &p in unit {
+                    x[p] += shift;
+                }
+            }
+            limit = x[unit[0]];
+        }
+    }
 }
 
 /// Orders a unit so that spouses stand side by side: people with parents by

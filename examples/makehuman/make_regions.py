@@ -230,6 +230,9 @@ def main():
             w = np.maximum(w, np.clip((radius - np.linalg.norm(G - snap, axis=1)) / radius, 0, None))
         return w > 0
 
+    def gltf_index(name):
+        return int(np.argmin(np.linalg.norm(G - B[L[name]], axis=1)))
+
     zones = {g: zone(lms, r) for g, lms, r, _ in GENES}
     # (caricature, its base, zones that must hold >= 90 % of the vertices it moves by > 1 mm or None
     # to only report: the long face's chin-height and forehead targets also move the neck and the scalp,
@@ -264,8 +267,9 @@ def main():
         "# the body's left side at +X (glTF = 0.1 x MakeHuman base.obj; the origin is MakeHuman's,",
         "# about the pelvis, so the eyes are at y ~ %.3f and the feet at y ~ %.3f)." % (eye_y, B[:, 1].min()),
         "# Landmarks are anthropometric points (Farkas' names, _l/_r = the body's left/right) taken",
-        "# from the mean of the six macro founders; kindred snaps each position to the nearest",
-        "# vertex of the mean of its female and male averages. Each zone is the union of spheres of `radius` metres",
+        "# from the mean of the six macro founders and written as glTF vertex indices (counted through",
+        "# the primitives in order), so they name the same point on every lineage's meshes. Each zone",
+        "# is the union of spheres of `radius` metres (measured on the lineage's averages)",
         "# around its landmarks with the linear falloff (R - d) / R. body_shape takes the rest.",
         "# How each point was picked (profile = front-most midline vertex per 2 mm of height;",
         "# \"target\" = the vertices a MakeHuman detail target moves):",
@@ -275,7 +279,10 @@ def main():
     lines.append("")
     for g, lms, r, why in GENES:
         lines.append(f"[region.{g}]")
-        lines.append("landmarks = [" + ", ".join(f'{{ name = "{n}", position = {fmt(B[L[n]])} }}' for n in lms) + "]")
+        # Vertex indices, not positions: every founder shares one topology, so an
+        # index means the same point of the body in every lineage, whereas a
+        # position snaps to whatever vertex is nearest on that lineage's averages.
+        lines.append("landmarks = [" + ", ".join(f'{{ name = "{n}", vertex = {gltf_index(n)} }}' for n in lms) + "]")
         lines.append(f"radius = {r}")
         lines.append("")
     lines.append("[region.body_shape]")
