@@ -27,6 +27,10 @@ pub struct TreeOptions {
     pub render: Option<PathBuf>,
     /// The Blender executable (default: `$KINDRED_BLENDER`, then `blender` on `PATH`).
     pub blender: Option<PathBuf>,
+    /// Folder for the temporary copy of the script (default: the system's
+    /// temporary folder; the daemon passes its output folder so that it
+    /// writes nowhere else).
+    pub scratch: Option<PathBuf>,
 }
 
 /// Finds Blender: the explicit path, `$KINDRED_BLENDER`, or `blender` on `PATH`.
@@ -71,7 +75,7 @@ pub fn tree(options: &TreeOptions) -> Result<PathBuf> {
         .blend
         .clone()
         .unwrap_or_else(|| options.output.join("tree.blend"));
-    let script_dir = tempfile_dir()?;
+    let script_dir = tempfile_dir(options.scratch.as_deref())?;
     let script = script_dir.join("kindred_tree.py");
     std::fs::write(&script, TREE_SCRIPT).map_err(|e| Error::io("write", &script, e))?;
     let mut command = Command::new(&blender);
@@ -112,10 +116,11 @@ pub fn tree(options: &TreeOptions) -> Result<PathBuf> {
     Ok(blend)
 }
 
-/// A fresh private folder for the script.
-fn tempfile_dir() -> Result<PathBuf> {
-    let dir = std::env::temp_dir().join(format!(
-        "kindred-tree-{}-{:x}",
+/// A fresh private folder for the script, inside `parent` if given.
+fn tempfile_dir(parent: Option<&Path>) -> Result<PathBuf> {
+    let parent = parent.map_or_else(std::env::temp_dir, Path::to_path_buf);
+    let dir = parent.join(format!(
+        ".kindred-tree-{}-{:x}",
         std::process::id(),
         rand::random::<u64>()
     ));

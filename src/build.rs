@@ -80,13 +80,22 @@ pub struct MeshProblem {
 /// Reads every founder mesh and the given averages; checks one topology.
 /// Returns every problem found.
 pub fn load_assets(lineage: &Lineage) -> std::result::Result<Assets, Vec<MeshProblem>> {
+    load_assets_with(lineage, &mut |path| glb::read_file(path))
+}
+
+/// [`load_assets`] with the GLB reader given, so that a caller (the watch
+/// daemon) can reuse meshes it read before and that did not change.
+pub fn load_assets_with(
+    lineage: &Lineage,
+    read_glb: &mut dyn FnMut(&Path) -> std::result::Result<MeshFile, GlbError>,
+) -> std::result::Result<Assets, Vec<MeshProblem>> {
     let mut problems: Vec<MeshProblem> = Vec::new();
     let founders: Vec<usize> = (0..lineage.pedigree.persons.len())
         .filter(|&p| lineage.pedigree.is_founder(p))
         .collect();
-    let read =
+    let mut read =
         |file: &FileRef, field: String, problems: &mut Vec<MeshProblem>| -> Option<MeshFile> {
-            match glb::read_file(&file.path) {
+            match read_glb(&file.path) {
                 Ok(mesh) => Some(mesh),
                 Err(e) => {
                     let incomplete = matches!(e, GlbError::Incomplete(_));
@@ -143,7 +152,7 @@ pub fn load_assets(lineage: &Lineage) -> std::result::Result<Assets, Vec<MeshPro
     if let Some((rf, reference)) = reference {
         let reference_name = lineage.meshes[rf]
             .as_ref()
-            .map_or(String::new(), |r| r.written.clone());
+            .map_or(String::new(), |r| r.path.display().to_string());
         let others = founders
             .iter()
             .zip(&meshes)
@@ -219,14 +228,21 @@ pub fn model(lineage: &Lineage, assets: &Assets) -> Result<Model> {
     Model::build(lineage, &inputs).map_err(Error::Lineage)
 }
 
-/// Everything needed to write one individual, computed before the parallel part.
+/// One individual to write, computed before the parallel part. Only what
+/// is needed for everyone at once is held: memory stays flat in the number of
+/// individuals ([`Details`] are recomputed where they are used).
 struct Job<'a> {
     person: usize,
     id: &'a str,
+    fingerprint: u64,
+}
+
+/// What one individual's GLB is made of: cheap to compute (microseconds),
+/// too big (kilobytes) to hold for every individual at once.
+struct Details {
     phenotype: Phenotype,
     extras: Value,
     colours: Vec<(usize, [f32; 4])>,
-    fingerprint: u64,
 }
 
 /// Builds the output folder of a lineage.
@@ -263,7 +279,8 @@ pub fn build(lineage: &Lineage, model: &Model, options: &BuildOptions) -> Result
                     let reused =
                         previous.get(job.id) == Some(&job.fingerprint) && staging.reuse(&relative);
                     if !reused {
-                        encode(lineage, model, job, pos, nor, bytes);
+                        let details = details(lineage, model, &family, job.person);
+                        encode(lineage, model, job, &details, pos, nor, bytes);
                         staging.write(&relative, bytes)?;
                     }
                     if let Some(b) = &bar {
@@ -329,19 +346,11 @@ fn job<'a>(
 ) -> Job<'a> {
     let pedigree = &lineage.pedigree;
     let id = pedigree.persons[person].id.as_str();
-    let phenotype = express(lineage, &family.genotypes[person]);
-    let (father, mother) = match pedigree.parents_of(person) {
-        Some((f, m)) => (json!(pedigree.persons[f].id), json!(pedigree.persons[m].id)),
-        None => (Value::Null, Value::Null),
-    };
-    let extras = json!({ "kindred": {
-        "id": id,
-        "sex": family.sexes[person].as_str(),
-        "generation": pedigree.generation[person],
-        "father": father,
-        "mother": mother,
-    }});
-    let colours = material_colours(lineage, &model.topology, &phenotype);
+    let Details {
+        phenotype,
+        extras,
+        colours,
+    } = details(lineage, model, family, person);
 
     let mut h = DefaultHasher::new();
     global.hash(&mut h);
@@ -365,10 +374,31 @@ fn job<'a>(
     Job {
         person,
         id,
+        fingerprint: h.finish(),
+    }
+}
+
+/// An individual's phenotype, node extras and material colours.
+fn details(lineage: &Lineage, model: &Model, family: &Family, person: usize) -> Details {
+    let pedigree = &lineage.pedigree;
+    let id = pedigree.persons[person].id.as_str();
+    let phenotype = express(lineage, &family.genotypes[person]);
+    let (father, mother) = match pedigree.parents_of(person) {
+        Some((f, m)) => (json!(pedigree.persons[f].id), json!(pedigree.persons[m].id)),
+        None => (Value::Null, Value::Null),
+    };
+    let extras = json!({ "kindred": {
+        "id": id,
+        "sex": family.sexes[person].as_str(),
+        "generation": pedigree.generation[person],
+        "father": father,
+        "mother": mother,
+    }});
+    let colours = material_colours(lineage, &model.topology, &phenotype);
+    Details {
         phenotype,
         extras,
         colours,
-        fingerprint: h.finish(),
     }
 }
 
@@ -407,6 +437,7 @@ fn encode(
     lineage: &Lineage,
     model: &Model,
     job: &Job<'_>,
+    details: &Details,
     pos: &mut Vec<Vec3>,
     nor: &mut Vec<Vec3>,
     bytes: &mut Vec<u8>,
@@ -415,8 +446,8 @@ fn encode(
         model.founder(job.person)
     } else {
         model.express(
-            job.phenotype.sex,
-            &job.phenotype.shapes,
+            details.phenotype.sex,
+            &details.phenotype.shapes,
             &lineage.alleles,
             pos,
             nor,
@@ -428,8 +459,8 @@ fn encode(
         positions,
         normals,
         name: job.id,
-        extras: &job.extras,
-        colours: &job.colours,
+        extras: &details.extras,
+        colours: &details.colours,
     };
     glb::write(&content, bytes);
 }
@@ -470,7 +501,7 @@ fn write_manifest(
             "mesh": format!("individuals/{}.glb", job.id),
             "layout": layout[p],
             "genotype": genotype_json(lineage, &family.genotypes[p]),
-            "phenotype": phenotype_json(lineage, &job.phenotype),
+            "phenotype": phenotype_json(lineage, &express(lineage, &family.genotypes[p])),
         });
         write!(w, "{}\n    {}", if k == 0 { "" } else { "," }, entry).map_err(io)?;
     }

@@ -11,7 +11,8 @@
 //! - [`layout`]: the family-tree layout;
 //! - [`build`] and [`output`]: the pipeline and its atomic output folder;
 //! - [`describe`]: how genotypes and phenotypes are named in outputs;
-//! - [`commands`]: the subcommands over validated options.
+//! - [`commands`]: the subcommands over validated options;
+//! - [`watch`]: the drop-folder daemon.
 
 pub mod blender;
 pub mod build;
@@ -25,5 +26,6 @@ pub mod lineage;
 pub mod mesh;
 pub mod output;
 pub mod seed;
+pub mod watch;
 
 pub use error::{Error, Result};

@@ -42,6 +42,9 @@ enum Command {
         /// No progress bar or summary line.
         #[arg(long, short)]
         quiet: bool,
+        /// Allow paths that lead outside the lineage's folder (absolute, `..`, symlinks).
+        #[arg(long)]
+        allow_outside: bool,
     },
     /// Import a run's output into Blender as a family tree (.blend, optional PNG).
     Tree {
@@ -61,6 +64,9 @@ enum Command {
     Check {
         /// The lineage TOML.
         lineage: PathBuf,
+        /// Allow paths that lead outside the lineage's folder (absolute, `..`, symlinks).
+        #[arg(long)]
+        allow_outside: bool,
     },
     /// Simulate children of any two individuals and print the distribution of
     /// genotypes and phenotypes.
@@ -79,6 +85,36 @@ enum Command {
         /// One JSON object per child and line instead of the table.
         #[arg(long)]
         json: bool,
+        /// Allow paths that lead outside the lineage's folder (absolute, `..`, symlinks).
+        #[arg(long)]
+        allow_outside: bool,
+    },
+    /// Watch a drop folder: build every lineage TOML in it, then rebuild what
+    /// each change affects (see SPEC section 7). Stops on Ctrl-C / SIGTERM.
+    Watch {
+        /// The drop folder (lineage TOMLs at its top, founders anywhere in it).
+        drop_dir: PathBuf,
+        /// The output folder (default: DROP_DIR/out): lineage L goes to OUT/L
+        /// with its status in OUT/L.status.json.
+        #[arg(long)]
+        out: Option<PathBuf>,
+        /// Poll for changes every MS milliseconds instead of using file
+        /// notifications (network drives, WSL).
+        #[arg(long, value_name = "MS", num_args = 0..=1, default_missing_value = "500")]
+        poll: Option<u64>,
+        /// Run the Blender tree script after each successful build (saves OUT/L.blend).
+        #[arg(long)]
+        tree: bool,
+        /// Debounce delay: a burst of events ends after this many quiet milliseconds.
+        #[arg(long, value_name = "MS", default_value_t = 50)]
+        debounce: u64,
+        /// How long a file still being written (a GLB shorter than its length
+        /// header) is waited for after its last modification before it is reported.
+        #[arg(long, value_name = "MS", default_value_t = 3000)]
+        settle: u64,
+        /// Worker threads per build (default: one per core).
+        #[arg(long)]
+        jobs: Option<usize>,
     },
     /// Show an individual's genotype, where each allele came from, what is
     /// expressed and what is carried hidden.
@@ -87,6 +123,9 @@ enum Command {
         lineage: PathBuf,
         /// The individual's id.
         id: String,
+        /// Allow paths that lead outside the lineage's folder (absolute, `..`, symlinks).
+        #[arg(long)]
+        allow_outside: bool,
     },
 }
 
@@ -100,20 +139,35 @@ fn main() -> ExitCode {
             out,
             jobs,
             quiet,
-        } => run(&lineage, out, jobs, quiet),
-        Command::Tree { output, blend, render, blender } => {
-            kindred::blender::tree(&kindred::blender::TreeOptions { output, blend, render, blender }).map(|blend| {
-                eprintln!("saved {}", blend.display());
-            })
-        }
-        Command::Check { lineage } => commands::check(&lineage, &mut out),
+            allow_outside,
+        } => run(&lineage, out, jobs, quiet, &load_options(allow_outside)),
+        Command::Tree {
+            output,
+            blend,
+            render,
+            blender,
+        } => kindred::blender::tree(&kindred::blender::TreeOptions {
+            output,
+            blend,
+            render,
+            blender,
+            scratch: None,
+        })
+        .map(|blend| {
+            eprintln!("saved {}", blend.display());
+        }),
+        Command::Check {
+            lineage,
+            allow_outside,
+        } => commands::check_with(&lineage, &load_options(allow_outside), &mut out),
         Command::Cross {
             lineage,
             father,
             mother,
             count,
             json,
-        } => config::load(&lineage).and_then(|l| {
+            allow_outside,
+        } => config::load_with(&lineage, &load_options(allow_outside)).and_then(|l| {
             commands::cross(
                 &l,
                 &commands::CrossOptions {
@@ -125,9 +179,29 @@ fn main() -> ExitCode {
                 &mut out,
             )
         }),
-        Command::Inspect { lineage, id } => {
-            config::load(&lineage).and_then(|l| commands::inspect(&l, &id, &mut out))
-        }
+        Command::Watch {
+            drop_dir,
+            out,
+            poll,
+            tree,
+            debounce,
+            settle,
+            jobs,
+        } => watch(kindred::watch::WatchOptions {
+            drop_dir,
+            out,
+            poll: poll.map(std::time::Duration::from_millis),
+            tree,
+            debounce: std::time::Duration::from_millis(debounce.max(1)),
+            settle: std::time::Duration::from_millis(settle),
+            jobs,
+        }),
+        Command::Inspect {
+            lineage,
+            id,
+            allow_outside,
+        } => config::load_with(&lineage, &load_options(allow_outside))
+            .and_then(|l| commands::inspect(&l, &id, &mut out)),
     };
     let _ = out.flush();
     match result {
@@ -144,6 +218,7 @@ fn run(
     out: Option<PathBuf>,
     jobs: Option<usize>,
     quiet: bool,
+    load: &config::LoadOptions,
 ) -> kindred::Result<()> {
     if jobs == Some(0) {
         return Err(Error::Usage("--jobs must be at least 1".into()));
@@ -151,7 +226,7 @@ fn run(
     let out = match out {
         Some(out) => out,
         None => {
-            let lineage = config::load(path)?;
+            let lineage = config::load_with(path, load)?;
             path.parent()
                 .unwrap_or(std::path::Path::new(""))
                 .join("out")
@@ -163,7 +238,7 @@ fn run(
         jobs,
         progress: !quiet,
     };
-    let report = commands::run(path, &options)?;
+    let report = commands::run_with(path, load, &options)?;
     if !quiet {
         eprintln!(
             "{}: {} individuals in {} ({} written, {} unchanged) in {:.2} s",
@@ -176,6 +251,31 @@ fn run(
         );
     }
     Ok(())
+}
+
+/// Runs the daemon until SIGINT or SIGTERM. The first signal lets the build
+/// in progress finish and exits 0; a second one exits at once (code 1).
+fn watch(options: kindred::watch::WatchOptions) -> kindred::Result<()> {
+    use std::sync::Arc;
+    use std::sync::atomic::AtomicBool;
+    let shutdown = Arc::new(AtomicBool::new(false));
+    for signal in [signal_hook::consts::SIGINT, signal_hook::consts::SIGTERM] {
+        let registered =
+            signal_hook::flag::register_conditional_shutdown(signal, 1, Arc::clone(&shutdown))
+                .and_then(|_| signal_hook::flag::register(signal, Arc::clone(&shutdown)));
+        if let Err(e) = registered {
+            return Err(Error::Usage(format!("cannot handle signal {signal}: {e}")));
+        }
+    }
+    kindred::watch::watch(&options, &shutdown)
+}
+
+/// Path confinement for the lineage's files: its own folder, unless allowed out.
+fn load_options(allow_outside: bool) -> config::LoadOptions {
+    config::LoadOptions {
+        root: None,
+        allow_outside,
+    }
 }
 
 /// Prints an error and its chain of causes to stderr.

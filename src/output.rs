@@ -8,7 +8,13 @@
 //! they keep their bytes and modification time.
 //!
 //! Where the filesystem cannot exchange (not Linux, some network mounts) the
-//! swap falls back to two renames, with a short window without the folder.
+//! swap falls back to two renames, with a short window without the folder;
+//! if a build is interrupted in that window, the next one puts the previous
+//! output back before it starts.
+//!
+//! Files are not fsynced one by one (only folders are): an interrupted or
+//! killed build never shows a mix, but a power cut right after a build may
+//! lose its newest files, as with any unsynced write.
 
 use std::fs;
 use std::io::Write;
@@ -54,6 +60,13 @@ impl Staging {
     /// and is neither empty nor a kindred output, so nothing of the user's is
     /// ever replaced.
     pub fn begin(target: &Path) -> Result<Self> {
+        // A swap by two renames that was interrupted between them left the
+        // previous output aside and no target: put it back first.
+        let aside = sibling(target, "kindred-old");
+        if !target.exists() && aside.join(MANIFEST).is_file() {
+            fs::rename(&aside, target)
+                .map_err(|e| Error::io("restore the previous output", &aside, e))?;
+        }
         if target.exists() {
             if !target.is_dir() {
                 return Err(Error::Usage(format!(
@@ -76,7 +89,7 @@ impl Staging {
             fs::create_dir_all(parent).map_err(|e| Error::io("create", parent, e))?;
         }
         let dir = staging_dir(target);
-        for stale in [&dir, &sibling(target, "kindred-old")] {
+        for stale in [&dir, &aside] {
             if stale.exists() {
                 fs::remove_dir_all(stale)
                     .map_err(|e| Error::io("remove the stale folder", stale, e))?;
@@ -184,4 +197,47 @@ pub fn write_atomic(path: &Path, bytes: &[u8]) -> Result<()> {
         let _ = fs::remove_file(&tmp);
         Error::io("write", path, e)
     })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn refuses_to_replace_a_folder_that_is_not_an_output() {
+        let dir = tempfile::tempdir().expect("temp dir");
+        let target = dir.path().join("art");
+        fs::create_dir_all(&target).expect("mkdir");
+        fs::write(target.join("sculpt.blend"), b"precious").expect("write");
+        let err = Staging::begin(&target).err().expect("refused");
+        assert!(err.to_string().contains("not empty"), "{err}");
+        assert_eq!(
+            fs::read(target.join("sculpt.blend")).expect("kept"),
+            b"precious"
+        );
+    }
+
+    #[test]
+    fn commit_swaps_and_an_interrupted_fallback_swap_is_undone() {
+        let dir = tempfile::tempdir().expect("temp dir");
+        let target = dir.path().join("out");
+        let first = Staging::begin(&target).expect("begin");
+        first.write(MANIFEST, b"one").expect("write");
+        first.commit().expect("commit");
+        let second = Staging::begin(&target).expect("begin");
+        second.write(MANIFEST, b"two").expect("write");
+        second.commit().expect("commit");
+        assert_eq!(fs::read(target.join(MANIFEST)).expect("read"), b"two");
+        assert!(!staging_dir(&target).exists());
+
+        // As if killed between the two renames of the fallback swap.
+        fs::rename(&target, sibling(&target, "kindred-old")).expect("move aside");
+        let third = Staging::begin(&target).expect("begin restores");
+        assert_eq!(fs::read(target.join(MANIFEST)).expect("restored"), b"two");
+        drop(third);
+        assert!(
+            !staging_dir(&target).exists(),
+            "an abandoned staging folder is removed"
+        );
+    }
 }

@@ -11,7 +11,12 @@ use crate::error::{Error, Result};
 /// a summary, the warnings and how much founder variation no gene covers; on
 /// failure returns every problem.
 pub fn check(path: &Path, out: &mut dyn Write) -> Result<()> {
-    let lineage = config::load(path)?;
+    check_with(path, &config::LoadOptions::default(), out)
+}
+
+/// [`check`], loading the lineage with `load` (path confinement).
+pub fn check_with(path: &Path, load: &config::LoadOptions, out: &mut dyn Write) -> Result<()> {
+    let lineage = config::load_with(path, load)?;
     let pedigree = &lineage.pedigree;
     let founders = (0..pedigree.persons.len())
         .filter(|&p| pedigree.is_founder(p))

@@ -68,7 +68,9 @@ pub fn parse_genome(path: &Path, text: &str) -> Result<Genome, Vec<Problem>> {
                 field.clone(),
                 format!("a chromosome may hold at most {MAX_GENES_PER_CHROMOSOME} genes; split it"),
             );
-            continue;
+            // Past a limit nothing else is checked (its genes would all
+            // look unplaced).
+            return Err(problems);
         }
         let positions = match &spec.positions_cm {
             Some(p) => {

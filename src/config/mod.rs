@@ -27,7 +27,7 @@ use crate::lineage::{
 };
 use crate::seed::rng_for;
 
-pub use genome::{DEFAULT_GENOME, parse_genome};
+pub use genome::{DEFAULT_GENOME, MAX_GENES, MAX_LENGTH_CM, parse_genome};
 
 /// The largest TOML file kindred reads.
 pub const MAX_TOML_BYTES: u64 = 16 * 1024 * 1024;
@@ -86,23 +86,59 @@ pub(crate) fn read_text(path: &Path, what: &str) -> std::result::Result<String, 
             ),
         ));
     }
-    std::fs::read_to_string(path)
-        .map_err(|e| Problem::new(Location::file(path), "", format!("cannot read {what}: {e}")))
+    std::fs::read_to_string(path).map_err(|e| {
+        let message = if e.kind() == std::io::ErrorKind::InvalidData {
+            format!("{what} is not UTF-8 text; save it as UTF-8")
+        } else {
+            format!("cannot read {what}: {e}")
+        };
+        Problem::new(Location::file(path), "", message)
+    })
+}
+
+/// How a lineage is loaded.
+#[derive(Clone, Debug, Default, PartialEq, Eq)]
+pub struct LoadOptions {
+    /// The folder that every path named by the lineage (founder and average
+    /// meshes, genome, regions, weight maps) must stay in. `None`: the folder
+    /// of the lineage file. `kindred watch` passes its drop folder.
+    pub root: Option<PathBuf>,
+    /// Allow absolute paths, `..` and symlinks that lead out of `root`
+    /// (`--allow-outside`).
+    pub allow_outside: bool,
+}
+
+/// Loads and validates a lineage file and the files it names, with every
+/// path confined to the lineage file's folder.
+pub fn load(path: &Path) -> Result<Lineage> {
+    load_with(path, &LoadOptions::default())
 }
 
 /// Loads and validates a lineage file and the files it names.
-pub fn load(path: &Path) -> Result<Lineage> {
+pub fn load_with(path: &Path, options: &LoadOptions) -> Result<Lineage> {
     let text = read_text(path, "the lineage file").map_err(|p| Error::Lineage(vec![p]))?;
-    load_str(path, &text)
+    load_str_with(path, &text, options)
 }
 
-/// Validates a lineage given as text; `path` names it and anchors relative paths.
+/// Validates a lineage given as text; `path` names it and anchors relative
+/// paths, which are confined to its folder.
 pub fn load_str(path: &Path, text: &str) -> Result<Lineage> {
+    load_str_with(path, text, &LoadOptions::default())
+}
+
+/// Validates a lineage given as text, with `options`.
+pub fn load_str_with(path: &Path, text: &str, options: &LoadOptions) -> Result<Lineage> {
     let source = Source { path, text };
     let file: schema::LineageFile = source.parse().map_err(|p| Error::Lineage(vec![p]))?;
+    let base = path.parent().unwrap_or(Path::new("")).to_path_buf();
+    let root = (!options.allow_outside).then(|| {
+        let shown = options.root.clone().unwrap_or_else(|| base.clone());
+        Root::new(shown, options.root.is_some())
+    });
     let mut v = Validator {
         source,
-        base: path.parent().unwrap_or(Path::new("")).to_path_buf(),
+        base,
+        root,
         problems: Vec::new(),
     };
     let lineage = v.lineage(file);
@@ -118,7 +154,102 @@ pub fn load_str(path: &Path, text: &str) -> Result<Lineage> {
 struct Validator<'a> {
     source: Source<'a>,
     base: PathBuf,
+    /// Where named files must stay (`None`: anywhere).
+    root: Option<Root>,
     problems: Vec<Problem>,
+}
+
+/// The folder a lineage's files are confined to.
+#[derive(Clone, Debug)]
+struct Root {
+    /// As given, for messages.
+    shown: PathBuf,
+    /// Absolute and lexically normalised.
+    lexical: PathBuf,
+    /// With symlinks resolved (when the folder exists).
+    real: Option<PathBuf>,
+    /// A drop folder given by `watch` rather than the lineage's own folder.
+    drop_folder: bool,
+}
+
+/// Absolute, with `.` and `..` resolved without touching the filesystem.
+fn lexical(path: &Path) -> PathBuf {
+    use std::path::Component;
+    let absolute = std::path::absolute(path).unwrap_or_else(|_| path.to_path_buf());
+    let mut out = PathBuf::new();
+    for c in absolute.components() {
+        match c {
+            Component::ParentDir => {
+                out.pop();
+            }
+            Component::CurDir => {}
+            other => out.push(other),
+        }
+    }
+    out
+}
+
+impl Root {
+    fn new(shown: PathBuf, drop_folder: bool) -> Self {
+        let dir = if shown.as_os_str().is_empty() {
+            Path::new(".")
+        } else {
+            shown.as_path()
+        };
+        Root {
+            lexical: lexical(dir),
+            real: std::fs::canonicalize(dir).ok(),
+            shown,
+            drop_folder,
+        }
+    }
+
+    fn describe(&self) -> String {
+        let shown = if self.shown.as_os_str().is_empty() {
+            ".".to_string()
+        } else {
+            self.shown.display().to_string()
+        };
+        if self.drop_folder {
+            format!("the drop folder {shown}")
+        } else {
+            format!("the lineage's folder {shown}")
+        }
+    }
+
+    /// Why `written` (relative to `base`) leads out of the root, if it does.
+    fn escape(&self, base: &Path, written: &str) -> Option<String> {
+        let named = Path::new(written);
+        if named.is_absolute() || named.has_root() {
+            return Some(format!(
+                "'{written}' is an absolute path; name it relative to {}",
+                self.describe()
+            ));
+        }
+        let joined = base.join(named);
+        if !lexical(&joined).starts_with(&self.lexical) {
+            return Some(format!(
+                "'{written}' climbs out of {} with '..'",
+                self.describe()
+            ));
+        }
+        // Symlinks: resolve the deepest part of the path that exists.
+        let real_root = self.real.as_ref()?;
+        let mut existing = joined.as_path();
+        loop {
+            if let Ok(real) = std::fs::canonicalize(existing) {
+                if !real.starts_with(real_root) {
+                    return Some(format!(
+                        "'{written}' leads through a symlink to {}, outside {}",
+                        real.display(),
+                        self.describe()
+                    ));
+                }
+                return None;
+            }
+            existing = existing.parent()?;
+        }
+    }
 }
 
 /// Founder data gathered before alleles are interned.
@@ -132,12 +263,30 @@ impl Validator<'_> {
         self.problems.push(p);
     }
 
-    fn file_ref(&self, name: &Spanned<String>) -> FileRef {
+    fn file_ref(&mut self, name: &Spanned<String>, field: &str) -> FileRef {
+        self.confined(name, field);
         FileRef {
             path: self.base.join(name.get_ref()),
             written: name.get_ref().clone(),
             declared_at: self.source.at(name.span()),
         }
+    }
+
+    /// Reports a path that leads out of the root; returns whether it stays in.
+    fn confined(&mut self, name: &Spanned<String>, field: &str) -> bool {
+        let Some(why) = self
+            .root
+            .as_ref()
+            .and_then(|r| r.escape(&self.base, name.get_ref()))
+        else {
+            return true;
+        };
+        self.report(
+            name.span(),
+            field,
+            format!("{why}; copy the file inside it, or pass --allow-outside to allow it"),
+        );
+        false
     }
 
     fn lineage(&mut self, file: schema::LineageFile) -> Option<Lineage> {
@@ -236,7 +385,8 @@ impl Validator<'_> {
                     genotype,
                 },
             });
-            meshes.push(spec.mesh.as_ref().map(|m| self.file_ref(m)));
+            let field = format!("founder \"{}\".mesh", spec.id.get_ref());
+            meshes.push(spec.mesh.as_ref().map(|m| self.file_ref(m, &field)));
         }
         for couple in &file.couple {
             for child in &couple.get_ref().children {
@@ -351,6 +501,9 @@ impl Validator<'_> {
             parse_genome(Path::new("<default genome>"), DEFAULT_GENOME)
         } else {
             let name = header.genome.as_ref()?;
+            if !self.confined(name, "lineage.genome") {
+                return None;
+            }
             let path = self.base.join(spec);
             match read_text(&path, "the genome file") {
                 Ok(text) => parse_genome(&path, &text),
@@ -774,7 +927,11 @@ impl Validator<'_> {
     ) -> MeshSettings {
         let mut regions: Vec<RegionDef> = Vec::new();
         self.regions(inline, genome, &mut regions, None);
-        if let Some(file) = &mesh.regions {
+        if let Some(file) = mesh
+            .regions
+            .as_ref()
+            .filter(|f| self.confined(f, "mesh.regions"))
+        {
             let path = self.base.join(file.get_ref());
             match read_text(&path, "the regions file") {
                 Err(mut p) => {
@@ -794,6 +951,7 @@ impl Validator<'_> {
                             let mut sub = Validator {
                                 source,
                                 base: path.parent().unwrap_or(Path::new("")).to_path_buf(),
+                                root: self.root.clone(),
                                 problems: Vec::new(),
                             };
                             sub.regions(&parsed.region, genome, &mut regions, Some(&self.source));
@@ -832,8 +990,14 @@ impl Validator<'_> {
                 schema::Normals::Recompute => NormalModel::Recompute,
             },
             regions,
-            female_average: mesh.female_average.as_ref().map(|f| self.file_ref(f)),
-            male_average: mesh.male_average.as_ref().map(|f| self.file_ref(f)),
+            female_average: mesh
+                .female_average
+                .as_ref()
+                .map(|f| self.file_ref(f, "mesh.female_average")),
+            male_average: mesh
+                .male_average
+                .as_ref()
+                .map(|f| self.file_ref(f, "mesh.male_average")),
         }
     }
 
@@ -941,7 +1105,7 @@ impl Validator<'_> {
                 }
                 RegionSource::Landmarks(defs)
             } else if let Some(w) = &r.weights {
-                RegionSource::Weights(self.file_ref(w))
+                RegionSource::Weights(self.file_ref(w, &format!("{field}.weights")))
             } else {
                 RegionSource::Rest
             };

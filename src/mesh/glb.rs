@@ -7,7 +7,6 @@
 //! `gltf_json::Root` and wraps it in a [`gltf::binary::Glb`], with 4-byte
 //! aligned views and exact POSITION bounds.
 
-use std::borrow::Cow;
 use std::path::Path;
 
 use glam::Vec3;
@@ -109,6 +108,21 @@ pub fn read(bytes: &[u8]) -> Result<MeshFile, GlbError> {
             "it has {primitive_count} primitives, over the limit of {MAX_PRIMITIVES}"
         )));
     }
+    for (i, p) in mesh.primitives().enumerate() {
+        for (semantic, accessor) in p.attributes() {
+            check_accessor(&accessor, &semantic, blob.len())
+                .map_err(|m| GlbError::Invalid(format!("primitive {i}: {m}")))?;
+        }
+        if let Some(accessor) = p.indices() {
+            check_accessor(
+                &accessor,
+                &gltf::Semantic::Extras("indices".into()),
+                blob.len(),
+            )
+            .map_err(|m| GlbError::Invalid(format!("primitive {i}: {m}")))?;
+        }
+    }
+
     let total: usize = mesh
         .primitives()
         .map(|p| p.get(&gltf::Semantic::Positions).map_or(0, |a| a.count()))
@@ -138,7 +152,15 @@ pub fn read(bytes: &[u8]) -> Result<MeshFile, GlbError> {
         positions.extend(pos.map(Vec3::from));
         let count = positions.len() - start;
         match reader.read_normals() {
-            Some(n) if all_normals => normals.extend(n.map(Vec3::from)),
+            Some(n) if all_normals => {
+                let before = normals.len();
+                normals.extend(n.map(Vec3::from));
+                if normals.len() - before != count {
+                    return Err(GlbError::Invalid(format!(
+                        "primitive {i} has a NORMAL count that differs from POSITION"
+                    )));
+                }
+            }
             _ => all_normals = false,
         }
         let uvs: Option<Vec<[f32; 2]>> = reader.read_tex_coords(0).map(|t| t.into_f32().collect());
@@ -183,6 +205,78 @@ pub fn read(bytes: &[u8]) -> Result<MeshFile, GlbError> {
         positions,
         normals: (all_normals && normals.iter().all(|n| n.is_finite())).then_some(normals),
     })
+}
+
+/// Checks, before anything is read or allocated from it, that an accessor
+/// kindred reads has the type it expects and lies within its buffer view and
+/// the binary chunk: a count larger than the file could hold is refused here.
+fn check_accessor(
+    accessor: &gltf::Accessor<'_>,
+    semantic: &gltf::Semantic,
+    blob_len: usize,
+) -> Result<(), String> {
+    use gltf::accessor::{DataType, Dimensions};
+    let name = match semantic {
+        gltf::Semantic::Extras(n) if n == "indices" => "the index accessor".to_string(),
+        s => format!("the {} accessor", s.to_string()),
+    };
+    let (data, dims) = (accessor.data_type(), accessor.dimensions());
+    let expected = match semantic {
+        gltf::Semantic::Positions | gltf::Semantic::Normals => {
+            matches!((data, dims), (DataType::F32, Dimensions::Vec3))
+        }
+        gltf::Semantic::TexCoords(0) => {
+            matches!(dims, Dimensions::Vec2)
+                && matches!(data, DataType::F32 | DataType::U8 | DataType::U16)
+        }
+        gltf::Semantic::Extras(_) => {
+            matches!(dims, Dimensions::Scalar)
+                && matches!(data, DataType::U8 | DataType::U16 | DataType::U32)
+        }
+        // Not read by kindred.
+        _ => return Ok(()),
+    };
+    if !expected {
+        return Err(format!(
+            "{name} has the unsupported type {data:?} {dims:?}; re-export without quantization"
+        ));
+    }
+    if accessor.sparse().is_some() {
+        return Err(format!(
+            "{name} is sparse, which kindred does not read; re-export without it"
+        ));
+    }
+    let Some(view) = accessor.view() else {
+        return Err(format!("{name} has no buffer view"));
+    };
+    let count = accessor.count();
+    let size = accessor.size();
+    let stride = view.stride().unwrap_or(size);
+    let view_end = view.offset().checked_add(view.length());
+    if view.buffer().index() != 0 || view_end.is_none_or(|end| end > blob_len) {
+        return Err(format!(
+            "{name}'s buffer view lies outside the binary chunk ({blob_len} bytes)"
+        ));
+    }
+    if stride < size {
+        return Err(format!(
+            "{name} has a byte stride of {stride}, less than its element size {size}"
+        ));
+    }
+    let needed = match count {
+        0 => Some(0),
+        n => (n - 1)
+            .checked_mul(stride)
+            .and_then(|b| b.checked_add(size))
+            .and_then(|b| b.checked_add(accessor.offset())),
+    };
+    if needed.is_none_or(|n| n > view.length()) {
+        return Err(format!(
+            "{name} claims {count} elements, more than its buffer view of {} bytes holds",
+            view.length()
+        ));
+    }
+    Ok(())
 }
 
 /// Checks the GLB header and chunk layout and the required extensions,
@@ -231,6 +325,7 @@ fn check_container(bytes: &[u8]) -> Result<(), GlbError> {
     }
     let value: serde_json::Value = serde_json::from_slice(&bytes[20..20 + json_len])
         .map_err(|e| GlbError::Invalid(format!("its JSON chunk is not valid JSON: {e}")))?;
+    check_attribute_indices(&value)?;
     let listed = |key: &str| -> Vec<String> {
         value
             .get(key)
@@ -261,6 +356,37 @@ fn check_container(bytes: &[u8]) -> Result<(), GlbError> {
     Ok(())
 }
 
+/// Checks that every accessor index a mesh primitive names exists. The
+/// `gltf` crate's own validation indexes the POSITION accessor without a
+/// bounds check (gltf-json 1.4.1, `primitive_validate_hook`) and panics on a
+/// file that names a missing one, so this runs first.
+fn check_attribute_indices(value: &serde_json::Value) -> Result<(), GlbError> {
+    let accessors = value
+        .get("accessors")
+        .and_then(|a| a.as_array())
+        .map_or(0, Vec::len);
+    let meshes = value.get("meshes").and_then(|m| m.as_array());
+    for (m, mesh) in meshes.into_iter().flatten().enumerate() {
+        let primitives = mesh.get("primitives").and_then(|p| p.as_array());
+        for (p, primitive) in primitives.into_iter().flatten().enumerate() {
+            let attributes = primitive.get("attributes").and_then(|a| a.as_object());
+            let named = attributes
+                .into_iter()
+                .flatten()
+                .map(|(k, v)| (k.as_str(), v))
+                .chain(primitive.get("indices").map(|v| ("indices", v)));
+            for (name, index) in named {
+                if index.as_u64().is_none_or(|i| i >= accessors as u64) {
+                    return Err(GlbError::Invalid(format!(
+                        "mesh {m} primitive {p} names accessor {index} for {name}, but the file has {accessors} accessors (re-export it from Blender as glTF Binary .glb)"
+                    )));
+                }
+            }
+        }
+    }
+    Ok(())
+}
+
 /// What goes into one individual's GLB.
 pub struct GlbContent<'a> {
     /// Topology and materials shared by every individual.
@@ -277,7 +403,98 @@ pub struct GlbContent<'a> {
     pub colours: &'a [(usize, [f32; 4])],
 }
 
+/// Where one buffer view's bytes come from; filled straight into the output.
+enum ViewData<'a> {
+    Vec3s(&'a [Vec3]),
+    Vec2s(&'a [[f32; 2]]),
+    U16s(&'a [u32]),
+    U32s(&'a [u32]),
+}
+
+impl ViewData<'_> {
+    fn len(&self) -> usize {
+        match self {
+            ViewData::Vec3s(v) => v.len() * 12,
+            ViewData::Vec2s(v) => v.len() * 8,
+            ViewData::U16s(v) => v.len() * 2,
+            ViewData::U32s(v) => v.len() * 4,
+        }
+    }
+
+    /// Writes the little-endian bytes into `dst` (exactly [`Self::len`] long).
+    fn fill(&self, dst: &mut [u8]) {
+        match self {
+            ViewData::Vec3s(v) => {
+                for (d, v) in dst.chunks_exact_mut(12).zip(*v) {
+                    d[0..4].copy_from_slice(&v.x.to_le_bytes());
+                    d[4..8].copy_from_slice(&v.y.to_le_bytes());
+                    d[8..12].copy_from_slice(&v.z.to_le_bytes());
+                }
+            }
+            ViewData::Vec2s(v) => {
+                for (d, uv) in dst.chunks_exact_mut(8).zip(*v) {
+                    d[0..4].copy_from_slice(&uv[0].to_le_bytes());
+                    d[4..8].copy_from_slice(&uv[1].to_le_bytes());
+                }
+            }
+            ViewData::U16s(v) => {
+                for (d, &i) in dst.chunks_exact_mut(2).zip(*v) {
+                    d.copy_from_slice(&(i as u16).to_le_bytes());
+                }
+            }
+            ViewData::U32s(v) => {
+                for (d, &i) in dst.chunks_exact_mut(4).zip(*v) {
+                    d.copy_from_slice(&i.to_le_bytes());
+                }
+            }
+        }
+    }
+}
+
+/// Exact component-wise bounds of `positions`, as one sequential pass of
+/// `min`/`max` gives them. Four independent chains hide the latency of
+/// `min`/`max`; a non-zero, non-NaN extreme does not depend on the order, and
+/// otherwise (where the sign of a zero could) the sequential pass decides.
+fn bounds(positions: &[Vec3]) -> (Vec3, Vec3) {
+    let sequential = || {
+        let (mut lo, mut hi) = (Vec3::splat(f32::INFINITY), Vec3::splat(f32::NEG_INFINITY));
+        for v in positions {
+            lo = lo.min(*v);
+            hi = hi.max(*v);
+        }
+        (lo, hi)
+    };
+    let mut lo = [Vec3::splat(f32::INFINITY); 4];
+    let mut hi = [Vec3::splat(f32::NEG_INFINITY); 4];
+    let chunks = positions.chunks_exact(4);
+    let rest = chunks.remainder();
+    for c in chunks {
+        for k in 0..4 {
+            lo[k] = lo[k].min(c[k]);
+            hi[k] = hi[k].max(c[k]);
+        }
+    }
+    let (mut l, mut h) = (
+        lo[0].min(lo[1]).min(lo[2].min(lo[3])),
+        hi[0].max(hi[1]).max(hi[2].max(hi[3])),
+    );
+    for v in rest {
+        l = l.min(*v);
+        h = h.max(*v);
+    }
+    let ambiguous = |b: Vec3| b.to_array().iter().any(|c| *c == 0.0 || c.is_nan());
+    if ambiguous(l) || ambiguous(h) {
+        return sequential();
+    }
+    (l, h)
+}
+
 /// Encodes one individual as a GLB into `out` (cleared first).
+///
+/// The JSON is built first with the binary chunk's layout (views 4-byte
+/// aligned, in order); then the header, the JSON chunk (padded with spaces)
+/// and the binary chunk (padded with zeros) go straight into `out`, each view
+/// converted in place: no intermediate buffers, one pass over the vertex data.
 pub fn write(content: &GlbContent<'_>, out: &mut Vec<u8>) {
     let topology = content.topology;
     let mut root = json::Root {
@@ -288,27 +505,25 @@ pub fn write(content: &GlbContent<'_>, out: &mut Vec<u8>) {
         },
         ..Default::default()
     };
-    let mut bin: Vec<u8> = Vec::new();
+    let mut views: Vec<(usize, ViewData<'_>)> = Vec::new();
+    let mut bin_len = 0usize;
     let buffer = json::Index::<json::Buffer>::new(0);
 
-    let push_view =
-        |root: &mut json::Root, bin: &mut Vec<u8>, bytes: &[u8], target: json::buffer::Target| {
-            while !bin.len().is_multiple_of(4) {
-                bin.push(0);
-            }
-            let offset = bin.len();
-            bin.extend_from_slice(bytes);
-            root.push(json::buffer::View {
-                buffer,
-                byte_length: USize64::from(bytes.len()),
-                byte_offset: Some(USize64::from(offset)),
-                byte_stride: None,
-                extensions: None,
-                extras: Default::default(),
-                name: None,
-                target: Some(Valid(target)),
-            })
-        };
+    let mut push_view = |root: &mut json::Root, length: usize, target: json::buffer::Target| {
+        let offset = bin_len.next_multiple_of(4);
+        bin_len = offset + length;
+        let index = root.push(json::buffer::View {
+            buffer,
+            byte_length: USize64::from(length),
+            byte_offset: Some(USize64::from(offset)),
+            byte_stride: None,
+            extensions: None,
+            extras: Default::default(),
+            name: None,
+            target: Some(Valid(target)),
+        });
+        (index, offset)
+    };
     let accessor = |root: &mut json::Root,
                     view: json::Index<json::buffer::View>,
                     count: usize,
@@ -333,23 +548,13 @@ pub fn write(content: &GlbContent<'_>, out: &mut Vec<u8>) {
     };
 
     let mut primitives = Vec::new();
-    let mut scratch: Vec<u8> = Vec::new();
     for p in &topology.primitives {
         let range = p.vertices.clone();
         let positions = &content.positions[range.clone()];
-        scratch.clear();
-        let (mut lo, mut hi) = (Vec3::splat(f32::INFINITY), Vec3::splat(f32::NEG_INFINITY));
-        for v in positions {
-            lo = lo.min(*v);
-            hi = hi.max(*v);
-            scratch.extend(v.to_array().iter().flat_map(|c| c.to_le_bytes()));
-        }
-        let view = push_view(
-            &mut root,
-            &mut bin,
-            &scratch,
-            json::buffer::Target::ArrayBuffer,
-        );
+        let (lo, hi) = bounds(positions);
+        let data = ViewData::Vec3s(positions);
+        let (view, offset) = push_view(&mut root, data.len(), json::buffer::Target::ArrayBuffer);
+        views.push((offset, data));
         let bounds = (
             serde_json::json!(lo.to_array()),
             serde_json::json!(hi.to_array()),
@@ -363,16 +568,9 @@ pub fn write(content: &GlbContent<'_>, out: &mut Vec<u8>) {
             Some(bounds),
         );
 
-        scratch.clear();
-        for n in &content.normals[range.clone()] {
-            scratch.extend(n.to_array().iter().flat_map(|c| c.to_le_bytes()));
-        }
-        let view = push_view(
-            &mut root,
-            &mut bin,
-            &scratch,
-            json::buffer::Target::ArrayBuffer,
-        );
+        let data = ViewData::Vec3s(&content.normals[range.clone()]);
+        let (view, offset) = push_view(&mut root, data.len(), json::buffer::Target::ArrayBuffer);
+        views.push((offset, data));
         let nor = accessor(
             &mut root,
             view,
@@ -386,16 +584,10 @@ pub fn write(content: &GlbContent<'_>, out: &mut Vec<u8>) {
         attributes.insert(Valid(json::mesh::Semantic::Positions), pos);
         attributes.insert(Valid(json::mesh::Semantic::Normals), nor);
         if let Some(uvs) = &p.uvs {
-            scratch.clear();
-            for uv in uvs {
-                scratch.extend(uv.iter().flat_map(|c| c.to_le_bytes()));
-            }
-            let view = push_view(
-                &mut root,
-                &mut bin,
-                &scratch,
-                json::buffer::Target::ArrayBuffer,
-            );
+            let data = ViewData::Vec2s(uvs);
+            let (view, offset) =
+                push_view(&mut root, data.len(), json::buffer::Target::ArrayBuffer);
+            views.push((offset, data));
             let tex = accessor(
                 &mut root,
                 view,
@@ -407,21 +599,18 @@ pub fn write(content: &GlbContent<'_>, out: &mut Vec<u8>) {
             attributes.insert(Valid(json::mesh::Semantic::TexCoords(0)), tex);
         }
 
-        scratch.clear();
         let small = positions.len() <= usize::from(u16::MAX);
-        for &i in &p.indices {
-            if small {
-                scratch.extend((i as u16).to_le_bytes());
-            } else {
-                scratch.extend(i.to_le_bytes());
-            }
-        }
-        let view = push_view(
+        let data = if small {
+            ViewData::U16s(&p.indices)
+        } else {
+            ViewData::U32s(&p.indices)
+        };
+        let (view, offset) = push_view(
             &mut root,
-            &mut bin,
-            &scratch,
+            data.len(),
             json::buffer::Target::ElementArrayBuffer,
         );
+        views.push((offset, data));
         let component = if small {
             json::accessor::ComponentType::U16
         } else {
@@ -446,11 +635,9 @@ pub fn write(content: &GlbContent<'_>, out: &mut Vec<u8>) {
             targets: None,
         });
     }
-    while !bin.len().is_multiple_of(4) {
-        bin.push(0);
-    }
+    let bin_len = bin_len.next_multiple_of(4);
     root.buffers.push(json::Buffer {
-        byte_length: USize64::from(bin.len()),
+        byte_length: USize64::from(bin_len),
         extensions: None,
         extras: Default::default(),
         name: None,
@@ -487,19 +674,28 @@ pub fn write(content: &GlbContent<'_>, out: &mut Vec<u8>) {
     });
     root.scene = Some(scene);
 
+    // The container, as `gltf::binary::Glb::to_writer` lays it out: header,
+    // JSON chunk padded with spaces, BIN chunk padded with zeros.
     let json_bytes = json::serialize::to_vec(&root).unwrap_or_default();
-    let glb = gltf::binary::Glb {
-        header: gltf::binary::Header {
-            magic: *b"glTF",
-            version: 2,
-            length: 0,
-        },
-        json: Cow::Owned(json_bytes),
-        bin: Some(Cow::Owned(bin)),
-    };
+    let json_padded = json_bytes.len().next_multiple_of(4);
+    let length = 12 + 8 + json_padded + 8 + bin_len;
     out.clear();
-    // Writing to a Vec cannot fail.
-    let _ = glb.to_writer(&mut *out);
+    out.reserve(length);
+    out.extend_from_slice(b"glTF");
+    out.extend_from_slice(&2u32.to_le_bytes());
+    out.extend_from_slice(&(length as u32).to_le_bytes());
+    out.extend_from_slice(&(json_padded as u32).to_le_bytes());
+    out.extend_from_slice(b"JSON");
+    out.extend_from_slice(&json_bytes);
+    out.resize(20 + json_padded, b' ');
+    out.extend_from_slice(&(bin_len as u32).to_le_bytes());
+    out.extend_from_slice(b"BIN\0");
+    let start = out.len();
+    out.resize(start + bin_len, 0);
+    let bin = &mut out[start..];
+    for (offset, data) in &views {
+        data.fill(&mut bin[*offset..*offset + data.len()]);
+    }
 }
 
 /// A founder's material without textures (kindred writes no images) and

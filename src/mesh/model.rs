@@ -308,16 +308,23 @@ impl Model {
                     normals.clear();
                     normals.extend_from_slice(&self.average_normals[s]);
                 }
+                // Plain slices: their pointers and lengths stay in registers.
+                let (p, nm) = (&mut positions[..], &mut normals[..]);
                 for zone in &self.zones {
                     for (founder, x) in terms(zone.gene) {
-                        let d = &self.displacements[founder];
-                        for &(v, w) in &zone.weights {
-                            positions[v as usize] += d[v as usize] * (w * x);
-                        }
+                        let d = &self.displacements[founder][..];
                         if blend {
-                            let dn = &self.normal_deltas[founder];
+                            // Positions and normals in one pass over the zone
+                            // (each vertex's sums keep their order).
+                            let dn = &self.normal_deltas[founder][..];
                             for &(v, w) in &zone.weights {
-                                normals[v as usize] += dn[v as usize] * (w * x);
+                                let (v, k) = (v as usize, w * x);
+                                p[v] += d[v] * k;
+                                nm[v] += dn[v] * k;
+                            }
+                        } else {
+                            for &(v, w) in &zone.weights {
+                                p[v as usize] += d[v as usize] * (w * x);
                             }
                         }
                     }

@@ -1,0 +1,174 @@
+#!/usr/bin/env python3
+"""Writes a multi-generation benchmark lineage of N individuals over the
+MakeHuman founders of examples/founders.
+
+Usage: scripts/make_lineage.py N OUT.toml
+
+OUT.toml should sit directly in examples/ or in a folder of it (e.g.
+examples/.bench/n1000.toml): founder and region paths are written relative to
+the lineage file and must not leave the lineage's folder, so when OUT is not
+examples/ itself the founders and the regions TOML are copied next to it
+(hard links when possible). A generated folder gets a `.gitignore` of `*`.
+
+The pedigree: the 11 founders (6 male, 5 female) pair up into couples; each
+generation's children pair up (male x female, never siblings) into the next
+generation's couples, until N individuals exist. Every couple has up to
+CHILDREN children with alternating requested sexes, so every generation has
+enough of each sex. Plain Python, deterministic, no dependencies.
+"""
+
+import os
+import shutil
+import sys
+
+ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+EXAMPLES = os.path.join(ROOT, "examples")
+CHILDREN = 4
+
+# (id, sex, mesh file), in the order of examples/founders/README.md.
+FOUNDERS = [
+    ("f_african_m", "male", "african_male.glb"),
+    ("f_african_f", "female", "african_female.glb"),
+    ("f_asian_m", "male", "asian_male.glb"),
+    ("f_asian_f", "female", "asian_female.glb"),
+    ("f_caucasian_m", "male", "caucasian_male.glb"),
+    ("f_caucasian_f", "female", "caucasian_female.glb"),
+    ("f_big_nose_m", "male", "big_nose_male.glb"),
+    ("f_big_nose_f", "female", "big_nose_female.glb"),
+    ("f_big_ears_m", "male", "big_ears_male.glb"),
+    ("f_long_face_f", "female", "long_face_female.glb"),
+    ("f_wide_chin_m", "male", "wide_chin_male.glb"),
+]
+
+COLOURS = [
+    '{ skin_1 = ["A", "a"], skin_2 = ["B", "b"], eye_1 = ["E", "e"], eye_2 = ["F", "f"] }',
+    '{ skin_1 = ["a", "a"], skin_2 = ["B", "B"], eye_1 = ["e", "e"], eye_2 = ["F", "f"] }',
+    '{ skin_1 = ["A", "A"], skin_2 = ["b", "b"], eye_1 = ["E", "E"], eye_2 = ["f", "f"] }',
+]
+
+
+def link_or_copy(src, dst):
+    if os.path.exists(dst):
+        return
+    try:
+        os.link(src, dst)
+    except OSError:
+        shutil.copyfile(src, dst)
+
+
+def pedigree(n):
+    """Returns (couples, total): couples as (father, mother, [(id, sex)])."""
+    if n < len(FOUNDERS) + 1:
+        raise SystemExit(f"N must be at least {len(FOUNDERS) + 1}")
+    total = len(FOUNDERS)
+    # Each person remembers their couple (siblings are never paired).
+    males = [(f, None) for f, s, _ in FOUNDERS if s == "male"]
+    females = [(f, None) for f, s, _ in FOUNDERS if s == "female"]
+    couples = []
+    generation = 0
+    while total < n:
+        generation += 1
+        # Pair males with females, shifting the females so siblings differ.
+        pairs = []
+        k = len(females)
+        used = set()
+        for i, (m, mc) in enumerate(males):
+            for j in range(k):
+                f, fc = females[(i + j) % k]
+                if f in used or (mc is not None and mc == fc):
+                    continue
+                used.add(f)
+                pairs.append((m, f))
+                break
+        if not pairs:
+            raise SystemExit("no couple can be formed")
+        next_males, next_females = [], []
+        for c, (m, f) in enumerate(pairs):
+            if total >= n:
+                break
+            kids = []
+            for k in range(CHILDREN):
+                if total >= n:
+                    break
+                sex = "male" if (k + c) % 2 == 0 else "female"
+                cid = f"g{generation}_c{c}_{k}"
+                kids.append((cid, sex))
+                (next_males if sex == "male" else next_females).append(
+                    (cid, (generation, c))
+                )
+                total += 1
+            couples.append((m, f, kids))
+        males, females = next_males, next_females
+    return couples, total
+
+
+def main():
+    if len(sys.argv) != 3:
+        raise SystemExit(__doc__)
+    n = int(sys.argv[1])
+    out = os.path.abspath(sys.argv[2])
+    folder = os.path.dirname(out)
+    os.makedirs(folder, exist_ok=True)
+    if os.path.realpath(folder) == os.path.realpath(EXAMPLES):
+        founders_dir, regions = "founders", "makehuman/regions.toml"
+    else:
+        founders_dir, regions = "founders", "regions.toml"
+        os.makedirs(os.path.join(folder, "founders"), exist_ok=True)
+        for _, _, mesh in FOUNDERS:
+            link_or_copy(
+                os.path.join(EXAMPLES, "founders", mesh),
+                os.path.join(folder, "founders", mesh),
+            )
+        link_or_copy(
+            os.path.join(EXAMPLES, "makehuman", "regions.toml"),
+            os.path.join(folder, "regions.toml"),
+        )
+        ignore = os.path.join(folder, ".gitignore")
+        if not os.path.exists(ignore):
+            with open(ignore, "w") as f:
+                f.write("# generated by scripts/make_lineage.py\n*\n")
+
+    couples, total = pedigree(n)
+    name = os.path.splitext(os.path.basename(out))[0]
+    lines = [
+        f"# Generated by scripts/make_lineage.py {n} (benchmark lineage, {total} individuals).",
+        "",
+        "[lineage]",
+        f'name = "{name}"',
+        "seed = 9",
+        'genome = "default"',
+        "meioses_per_parent = 32",
+        "",
+        "[dominance]",
+        'mode = "incomplete"',
+        "",
+        "[mesh]",
+        'expression = "region"',
+        f'regions = "{regions}"',
+        "",
+    ]
+    for i, (fid, sex, mesh) in enumerate(FOUNDERS):
+        lines += [
+            "[[founder]]",
+            f'id = "{fid}"',
+            f'sex = "{sex}"',
+            f'mesh = "{founders_dir}/{mesh}"',
+            f"colour = {COLOURS[i % len(COLOURS)]}",
+            "",
+        ]
+    for father, mother, kids in couples:
+        children = ", ".join(f'{{ id = "{c}", sex = "{s}" }}' for c, s in kids)
+        lines += [
+            "[[couple]]",
+            f'father = "{father}"',
+            f'mother = "{mother}"',
+            f"children = [{children}]",
+            "",
+        ]
+    with open(out, "w") as f:
+        f.write("\n".join(lines))
+    print(f"{out}: {total} individuals, {len(couples)} couples")
+
+
+if __name__ == "__main__":
+    main()
