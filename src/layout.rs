@@ -31,13 +31,16 @@ pub fn layout(pedigree: &Pedigree) -> Vec<[f64; 2]> {
     let parent_midpoint =
         |x: &[f64], p: usize| pedigree.parents_of(p).map(|(f, m)| (x[f] + x[m]) / 2.0);
 
+    let mut by_row: Vec<Vec<usize>> = vec![Vec::new(); rows as usize];
+    for p in 0..n {
+        by_row[pedigree.generation[p] as usize].push(p);
+    }
     let mut row_units: Vec<Vec<Vec<usize>>> = Vec::new();
-    for row in 0..rows {
-        let members: Vec<usize> = (0..n).filter(|&p| pedigree.generation[p] == row).collect();
+    for (row, members) in (0u32..).zip(&by_row) {
         // Units: connected components of marriages within the row.
         let mut unit_of = vec![usize::MAX; n];
         let mut units: Vec<Vec<usize>> = Vec::new();
-        for &p in &members {
+        for &p in members {
             if unit_of[p] != usize::MAX {
                 continue;
             }
@@ -115,17 +118,23 @@ pub fn layout(pedigree: &Pedigree) -> Vec<[f64; 2]> {
 /// right by a crowded row so get their parents back above them; only moving
 /// right keeps every row's order and spacing.
 fn centre_parents(pedigree: &Pedigree, row_units: &[Vec<Vec<usize>>], x: &mut [f64]) {
+    let mut kids_of: Vec<Vec<usize>> = vec![Vec::new(); pedigree.persons.len()];
+    for c in &pedigree.couples {
+        kids_of[c.father].extend(&c.children);
+        kids_of[c.mother].extend(&c.children);
+    }
     for units in row_units.iter().rev().skip(1) {
         let mut order: Vec<&Vec<usize>> = units.iter().collect();
         order.sort_by(|a, b| x[a[0]].total_cmp(&x[b[0]]));
         let mut limit = f64::INFINITY;
         for unit in order.into_iter().rev() {
-            let children: Vec<f64> = pedigree
-                .couples
+            let mut kids: Vec<usize> = unit
                 .iter()
-                .filter(|c| unit.contains(&c.father) || unit.contains(&c.mother))
-                .flat_map(|c| c.children.iter().map(|&ch| x[ch]))
+                .flat_map(|&p| kids_of[p].iter().copied())
                 .collect();
+            kids.sort_unstable();
+            kids.dedup();
+            let children: Vec<f64> = kids.iter().map(|&ch| x[ch]).collect();
             let first = x[unit[0]];
             let last = first + (unit.len() as f64 - 1.0);
             if !children.is_empty() {

@@ -223,22 +223,14 @@ fn run(
     if jobs == Some(0) {
         return Err(Error::Usage("--jobs must be at least 1".into()));
     }
-    let out = match out {
-        Some(out) => out,
-        None => {
-            let lineage = config::load_with(path, load)?;
-            path.parent()
-                .unwrap_or(std::path::Path::new(""))
-                .join("out")
-                .join(&lineage.name)
-        }
-    };
+    let lineage = config::load_with(path, load)?;
+    let out = out.unwrap_or_else(|| commands::default_out(&lineage));
     let options = kindred::build::BuildOptions {
         out: out.clone(),
         jobs,
         progress: !quiet,
     };
-    let report = commands::run_with(path, load, &options)?;
+    let report = commands::run_lineage(&lineage, &options)?;
     if !quiet {
         eprintln!(
             "{}: {} individuals in {} ({} written, {} unchanged) in {:.2} s",

@@ -11,4 +11,4 @@ mod run;
 pub use check::{check, check_with};
 pub use cross::{CrossOptions, MAX_COUNT, cross};
 pub use inspect::inspect;
-pub use run::{run, run_with};
+pub use run::{default_out, run, run_lineage, run_with};

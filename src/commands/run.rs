@@ -1,10 +1,11 @@
 //! `kindred run`: build one lineage's output folder.
 
-use std::path::Path;
+use std::path::{Path, PathBuf};
 
 use crate::build::{BuildOptions, BuildReport, build, load_assets, mesh_error, model};
 use crate::config;
 use crate::error::Result;
+use crate::lineage::Lineage;
 
 /// Loads, checks and builds the lineage at `path` into `options.out`.
 pub fn run(path: &Path, options: &BuildOptions) -> Result<BuildReport> {
@@ -17,8 +18,22 @@ pub fn run_with(
     load: &config::LoadOptions,
     options: &BuildOptions,
 ) -> Result<BuildReport> {
-    let lineage = config::load_with(path, load)?;
-    let assets = load_assets(&lineage).map_err(mesh_error)?;
-    let model = model(&lineage, &assets)?;
-    build(&lineage, &model, options)
+    run_lineage(&config::load_with(path, load)?, options)
+}
+
+/// Builds an already loaded lineage into `options.out`.
+pub fn run_lineage(lineage: &Lineage, options: &BuildOptions) -> Result<BuildReport> {
+    let assets = load_assets(lineage).map_err(mesh_error)?;
+    let model = model(lineage, &assets)?;
+    build(lineage, &model, options)
+}
+
+/// The default output folder of a lineage: `out/<name>` beside its file.
+pub fn default_out(lineage: &Lineage) -> PathBuf {
+    lineage
+        .file
+        .parent()
+        .unwrap_or(Path::new(""))
+        .join("out")
+        .join(&lineage.name)
 }

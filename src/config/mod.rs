@@ -16,6 +16,7 @@ use rand::Rng;
 use toml::Spanned;
 
 use crate::error::{Error, Location, Problem, Result};
+use crate::genetics::alleles::MAX_ALLELES;
 use crate::genetics::pedigree::{Couple, Pedigree, PedigreeError, Person, PersonKind};
 use crate::genetics::{
     Allele, AlleleId, AlleleKind, AlleleTable, DominanceMode, GeneKind, Genome, Genotype, Sex,
@@ -373,6 +374,17 @@ impl Validator<'_> {
         let dominance = self.dominance(&file.dominance, &genome);
         let (alleles, founder_genotypes) =
             self.founder_alleles(&genome, &drafts, &ids, seed as u64, &file.dominance);
+        if alleles.len() >= MAX_ALLELES {
+            // `intern` saturated: some genotypes hold a placeholder id.
+            self.report(
+                0..0,
+                "founder",
+                format!(
+                    "the founders bring more than {MAX_ALLELES} distinct alleles (shape genes x founders); use fewer founders or shape genes"
+                ),
+            );
+            return None;
+        }
 
         let mut persons: Vec<Person> = Vec::new();
         let mut meshes: Vec<Option<FileRef>> = Vec::new();
@@ -1139,9 +1151,9 @@ impl Validator<'_> {
     }
 }
 
+/// Interns an allele; when the table is full it returns a placeholder and
+/// the caller reports the lineage as too large (see `MAX_ALLELES`).
 fn intern(table: &mut AlleleTable, allele: Allele) -> AlleleId {
-    // The table holds at most genes × founders + symbols, far below the limit
-    // that MAX_INDIVIDUALS and the genome limits allow.
     table.intern(allele).unwrap_or(AlleleId::MAX)
 }
 

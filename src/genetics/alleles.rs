@@ -5,6 +5,8 @@
 //! and symbol, a sex allele by `X`/`Y`. Genotypes then hold small
 //! [`AlleleId`]s.
 
+use std::collections::HashMap;
+
 use super::genome::GeneIndex;
 
 /// Index into an [`AlleleTable`].
@@ -58,6 +60,8 @@ pub struct Allele {
 #[derive(Clone, Debug, Default, PartialEq)]
 pub struct AlleleTable {
     alleles: Vec<Allele>,
+    /// `(gene, label)` → id, so interning stays linear in the lineage's size.
+    index: HashMap<(GeneIndex, String), AlleleId>,
 }
 
 /// The most distinct alleles a lineage may hold.
@@ -68,18 +72,16 @@ impl AlleleTable {
     ///
     /// Returns `None` when the table is full ([`MAX_ALLELES`]).
     pub fn intern(&mut self, allele: Allele) -> Option<AlleleId> {
-        if let Some(i) = self
-            .alleles
-            .iter()
-            .position(|a| a.gene == allele.gene && a.label == allele.label)
-        {
-            return AlleleId::try_from(i).ok();
+        if let Some(&id) = self.index.get(&(allele.gene, allele.label.clone())) {
+            return Some(id);
         }
         if self.alleles.len() >= MAX_ALLELES {
             return None;
         }
+        let id = AlleleId::try_from(self.alleles.len()).ok()?;
+        self.index.insert((allele.gene, allele.label.clone()), id);
         self.alleles.push(allele);
-        AlleleId::try_from(self.alleles.len() - 1).ok()
+        Some(id)
     }
 
     /// The allele with this id.
@@ -89,10 +91,7 @@ impl AlleleTable {
 
     /// Looks an allele up by gene and label.
     pub fn find(&self, gene: GeneIndex, label: &str) -> Option<AlleleId> {
-        self.alleles
-            .iter()
-            .position(|a| a.gene == gene && a.label == label)
-            .and_then(|i| AlleleId::try_from(i).ok())
+        self.index.get(&(gene, label.to_string())).copied()
     }
 
     /// Number of alleles.

@@ -95,12 +95,13 @@ impl Pedigree {
         let mut errors = Vec::new();
         let mut parents: Vec<Option<usize>> = vec![None; n];
 
+        let mut seen_couples: std::collections::HashMap<(usize, usize), usize> =
+            std::collections::HashMap::new();
         for (c, couple) in couples.iter().enumerate() {
-            if let Some(first) = couples[..c]
-                .iter()
-                .position(|o| o.father == couple.father && o.mother == couple.mother)
-            {
+            if let Some(&first) = seen_couples.get(&(couple.father, couple.mother)) {
                 errors.push(PedigreeError::DuplicateCouple { couple: c, first });
+            } else {
+                seen_couples.insert((couple.father, couple.mother), c);
             }
             if couple.father == couple.mother {
                 errors.push(PedigreeError::SelfCouple { couple: c });
@@ -199,8 +200,9 @@ fn required_sexes(
         .collect()
 }
 
-/// Kahn's algorithm over parent → child edges, stable in lineage order.
-/// Persons left over sit on or below a cycle; the ones on a cycle are reported.
+/// Kahn's algorithm over parent → child edges (linear in the pedigree's
+/// size). Persons left over sit on or below a cycle; those on a cycle are
+/// reported.
 fn breeding_order(
     persons: &[Person],
     couples: &[Couple],
@@ -208,54 +210,53 @@ fn breeding_order(
     errors: &mut Vec<PedigreeError>,
 ) -> Vec<usize> {
     let n = persons.len();
-    let mut done = vec![false; n];
-    let mut order = Vec::with_capacity(n);
-    loop {
-        let before = order.len();
-        for p in 0..n {
-            if done[p] {
-                continue;
+    let mut children_of: Vec<Vec<usize>> = vec![Vec::new(); n];
+    let mut waiting = vec![0u8; n];
+    for (p, parent) in parents.iter().enumerate() {
+        if let Some(c) = *parent {
+            let (f, m) = (couples[c].father, couples[c].mother);
+            children_of[f].push(p);
+            waiting[p] = 1;
+            if m != f {
+                children_of[m].push(p);
+                waiting[p] = 2;
             }
-            let ready = match parents[p] {
-                None => true,
-                Some(c) => done[couples[c].father] && done[couples[c].mother],
-            };
-            if ready {
-                done[p] = true;
-                order.push(p);
-            }
-        }
-        if order.len() == n || order.len() == before {
-            break;
         }
     }
-    for (p, &done) in done.iter().enumerate() {
-        if !done && is_own_ancestor(p, couples, parents) {
-            errors.push(PedigreeError::OwnAncestor { person: p });
+    let mut order: Vec<usize> = (0..n).filter(|&p| waiting[p] == 0).collect();
+    let mut next = 0;
+    while next < order.len() {
+        let p = order[next];
+        next += 1;
+        for &child in &children_of[p] {
+            waiting[child] -= 1;
+            if waiting[child] == 0 {
+                order.push(child);
+            }
         }
+    }
+    // Everyone left waits on a parent who is left too; walking up such
+    // parents must come back to someone: that loop is a cycle of ancestry.
+    if let Some(start) = waiting.iter().position(|&w| w > 0) {
+        let mut step_of: Vec<Option<usize>> = vec![None; n];
+        let mut walk = Vec::new();
+        let mut at = start;
+        while step_of[at].is_none() {
+            step_of[at] = Some(walk.len());
+            walk.push(at);
+            let c = parents[at].expect("a person left waiting has parents");
+            let (f, m) = (couples[c].father, couples[c].mother);
+            at = if waiting[f] > 0 { f } else { m };
+        }
+        let mut cycle: Vec<usize> = walk[step_of[at].unwrap_or(0)..].to_vec();
+        cycle.sort_unstable();
+        errors.extend(
+            cycle
+                .into_iter()
+                .map(|person| PedigreeError::OwnAncestor { person }),
+        );
     }
     order
-}
-
-fn is_own_ancestor(person: usize, couples: &[Couple], parents: &[Option<usize>]) -> bool {
-    let mut seen = vec![false; parents.len()];
-    let mut stack: Vec<usize> = Vec::new();
-    let push_parents = |p: usize, stack: &mut Vec<usize>| {
-        if let Some(c) = parents[p] {
-            stack.push(couples[c].father);
-            stack.push(couples[c].mother);
-        }
-    };
-    push_parents(person, &mut stack);
-    while let Some(a) = stack.pop() {
-        if a == person {
-            return true;
-        }
-        if !std::mem::replace(&mut seen[a], true) {
-            push_parents(a, &mut stack);
-        }
-    }
-    false
 }
 
 /// Founders who start the lineage are generation 0; a child is one more than

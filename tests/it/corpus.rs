@@ -827,3 +827,22 @@ fn fuzz_regression_normal_count_differing_from_position_is_an_error() {
     });
     assert!(glb::read(&longer).is_err(), "a NORMAL longer than POSITION");
 }
+
+#[test]
+fn limit_distinct_alleles_is_an_error_not_a_panic() {
+    // 18 shape genes x 3,700 founders = 66,600 shape alleles: over the 65,535
+    // ids an allele table holds.
+    let colour = r#"colour = { skin_1 = ["A", "a"], skin_2 = ["B", "b"], eye_1 = ["E", "e"], eye_2 = ["F", "f"] }"#;
+    let mut text = String::from("[lineage]\nname = \"many\"\nseed = 1\n");
+    for i in 0..3700 {
+        let sex = if i % 2 == 0 { "male" } else { "female" };
+        text.push_str(&format!(
+            "[[founder]]\nid = \"f{i}\"\nsex = \"{sex}\"\n{colour}\n"
+        ));
+    }
+    let err = kindred::config::load_str(&root().join("many.toml"), &text)
+        .err()
+        .expect("too many alleles is refused");
+    assert_eq!(err.exit_code(), LINEAGE);
+    assert!(err.to_string().contains("distinct alleles"), "{err}");
+}
