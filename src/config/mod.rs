@@ -467,8 +467,9 @@ impl Validator<'_> {
             }
         };
         let mesh = self.mesh_settings(&file.mesh, &file.region, &genome);
-        let warnings = self.warnings(&genome, &mesh, &meshes);
+        let mut warnings = self.warnings(&genome, &mesh, &meshes);
         let pedigree = pedigree?;
+        warnings.extend(self.carrier_warnings(&genome, &alleles, &dominance, &pedigree));
         Some(Lineage {
             name,
             seed: seed.max(0) as u64,
@@ -1127,6 +1128,47 @@ impl Validator<'_> {
                 declared_at: self.source.at(name.span()),
             });
         }
+    }
+
+    /// A carried allele is meant to be hidden; one that would be expressed
+    /// contradicts the founder's own mesh, which is written as it is.
+    fn carrier_warnings(
+        &self,
+        genome: &Genome,
+        alleles: &AlleleTable,
+        dominance: &[DominanceMode],
+        pedigree: &Pedigree,
+    ) -> Vec<Problem> {
+        let mut warnings = Vec::new();
+        for person in &pedigree.persons {
+            let PersonKind::Founder { genotype, .. } = &person.kind else {
+                continue;
+            };
+            for g in genome.shape_genes() {
+                let [own, carried] = genotype.pair(g);
+                if own == carried {
+                    continue;
+                }
+                let expression = crate::genetics::expression::express_shape(
+                    alleles,
+                    dominance[g],
+                    [own, carried],
+                );
+                if expression.terms[1].1 > 0.0 {
+                    let gene = &genome.genes[g].name;
+                    let source = alleles.label(carried);
+                    warnings.push(Problem::new(
+                        Location::file(self.source.path),
+                        format!("founder \"{}\".carries.{gene}", person.id),
+                        format!(
+                            "'{}' carries {source}'s {gene} allele, but it is not recessive to their own, so their phenotype would show it while their GLB is their own mesh; declare it recessive (`recessive = [\"{gene}\"]` on {source}) or drop the carrier",
+                            person.id
+                        ),
+                    ));
+                }
+            }
+        }
+        warnings
     }
 
     fn warnings(
