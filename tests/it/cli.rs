@@ -376,3 +376,18 @@ fn golden_mismatch_fails_with_a_diff() {
         "{message}"
     );
 }
+
+#[test]
+fn a_carried_allele_that_would_show_is_warned_about() {
+    let text = crate::support::read("examples/case2.toml");
+    let hidden = crate::support::lineage_str("examples/case2.toml", &text);
+    assert!(hidden.warnings.iter().all(|w| !w.field.contains("carries")), "{:?}", hidden.warnings);
+    let shown = text.replace(r#"recessive = ["chin_width"]"#, r#"dominant = ["chin_width"]"#);
+    let lineage = crate::support::lineage_str("examples/case2.toml", &shown);
+    let warning = lineage
+        .warnings
+        .iter()
+        .find(|w| w.field == r#"founder "rosa".carries.chin_width"#)
+        .expect("rosa's carried allele is now dominant");
+    assert!(warning.message.contains("not recessive"), "{warning}");
+}
