@@ -3,29 +3,7 @@
 //! The binary runs in the repository root with relative paths, so outputs
 //! hold no machine-specific paths. `KINDRED_BLESS=1` rewrites the goldens.
 
-use assert_cmd::Command;
-
-use crate::support::{golden, root};
-
-struct Run {
-    code: i32,
-    stdout: String,
-    stderr: String,
-}
-
-fn kindred(args: &[&str]) -> Run {
-    let output = Command::cargo_bin("kindred")
-        .expect("the kindred binary is built")
-        .current_dir(root())
-        .args(args)
-        .output()
-        .expect("kindred runs");
-    Run {
-        code: output.status.code().expect("exited, not killed"),
-        stdout: String::from_utf8(output.stdout).expect("utf-8 stdout"),
-        stderr: String::from_utf8(output.stderr).expect("utf-8 stderr"),
-    }
-}
+use crate::support::{golden, kindred};
 
 /// Runs a command that must succeed and compares its stdout with a golden.
 fn good(name: &str, args: &[&str]) -> String {
@@ -381,8 +359,15 @@ fn golden_mismatch_fails_with_a_diff() {
 fn a_carried_allele_that_would_show_is_warned_about() {
     let text = crate::support::read("examples/case2.toml");
     let hidden = crate::support::lineage_str("examples/case2.toml", &text);
-    assert!(hidden.warnings.iter().all(|w| !w.field.contains("carries")), "{:?}", hidden.warnings);
-    let shown = text.replace(r#"recessive = ["chin_width"]"#, r#"dominant = ["chin_width"]"#);
+    assert!(
+        hidden.warnings.iter().all(|w| !w.field.contains("carries")),
+        "{:?}",
+        hidden.warnings
+    );
+    let shown = text.replace(
+        r#"recessive = ["chin_width"]"#,
+        r#"dominant = ["chin_width"]"#,
+    );
     let lineage = crate::support::lineage_str("examples/case2.toml", &shown);
     let warning = lineage
         .warnings

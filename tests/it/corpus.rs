@@ -14,13 +14,12 @@
 use std::collections::BTreeMap;
 use std::path::{Path, PathBuf};
 
-use assert_cmd::Command;
 use glam::Vec3;
 use kindred::error::exit;
 use kindred::mesh::glb::{self, GlbContent};
 use kindred::mesh::{Primitive, Topology};
 
-use crate::support::{diff, root};
+use crate::support::{diff, files as snapshot, kindred, root};
 
 const CORPUS: &str = "tests/corpus";
 
@@ -210,47 +209,6 @@ fn synthetic_meshes_are_up_to_date() {
 }
 
 // ------------------------------------------------------------------ running
-
-struct Outcome {
-    code: i32,
-    stdout: String,
-    stderr: String,
-}
-
-fn kindred(args: &[&str]) -> Outcome {
-    let output = Command::cargo_bin("kindred")
-        .expect("the kindred binary is built")
-        .current_dir(root())
-        .args(args)
-        .output()
-        .expect("kindred runs");
-    Outcome {
-        code: output.status.code().expect("exited, not killed"),
-        stdout: String::from_utf8_lossy(&output.stdout).into_owned(),
-        stderr: String::from_utf8_lossy(&output.stderr).into_owned(),
-    }
-}
-
-/// Every file under `dir` with its bytes (the whole tree, hidden files too).
-pub fn snapshot(dir: &Path) -> BTreeMap<PathBuf, Vec<u8>> {
-    let mut out = BTreeMap::new();
-    let mut stack = vec![dir.to_path_buf()];
-    while let Some(d) = stack.pop() {
-        let Ok(entries) = std::fs::read_dir(&d) else {
-            continue;
-        };
-        for e in entries.flatten() {
-            let p = e.path();
-            if p.is_dir() {
-                stack.push(p);
-            } else {
-                let rel = p.strip_prefix(dir).expect("under dir").to_path_buf();
-                out.insert(rel, std::fs::read(&p).expect("readable"));
-            }
-        }
-    }
-    out
-}
 
 /// A temporary folder holding a good output in `out/`.
 fn good_output() -> (tempfile::TempDir, PathBuf, BTreeMap<PathBuf, Vec<u8>>) {

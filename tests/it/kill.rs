@@ -13,33 +13,19 @@ use std::time::{Duration, Instant};
 
 use rand::{Rng, SeedableRng};
 
-use crate::support::root;
+use crate::support::{files_with, kindred_command, root, scratch_beside};
 
 const CHILDREN: usize = 300;
 const KILLS: usize = 20;
 
-/// Length and hash of every file under `dir` (the whole tree, hidden files too).
+/// Length and hash of every file under `dir` (hashes: 300 GLBs are too
+/// many bytes to hold twice).
 fn fingerprint(dir: &Path) -> BTreeMap<PathBuf, (u64, u64)> {
-    let mut out = BTreeMap::new();
-    let mut stack = vec![dir.to_path_buf()];
-    while let Some(d) = stack.pop() {
-        let Ok(entries) = std::fs::read_dir(&d) else {
-            continue;
-        };
-        for e in entries.flatten() {
-            let p = e.path();
-            if p.is_dir() {
-                stack.push(p);
-            } else {
-                let bytes = std::fs::read(&p).expect("readable");
-                let mut h = DefaultHasher::new();
-                h.write(&bytes);
-                let rel = p.strip_prefix(dir).expect("under dir").to_path_buf();
-                out.insert(rel, (bytes.len() as u64, h.finish()));
-            }
-        }
-    }
-    out
+    files_with(dir, |bytes| {
+        let mut h = DefaultHasher::new();
+        h.write(bytes);
+        (bytes.len() as u64, h.finish())
+    })
 }
 
 /// A lineage of two MakeHuman founders and `CHILDREN` children, in `dir`
@@ -75,7 +61,7 @@ fn write_lineage(dir: &Path, name: &str, seed: u64) -> PathBuf {
 }
 
 fn kindred() -> Command {
-    let mut c = Command::new(assert_cmd::cargo::cargo_bin("kindred"));
+    let mut c = kindred_command();
     c.stdout(Stdio::null()).stderr(Stdio::piped());
     c
 }
@@ -95,15 +81,6 @@ fn run_to_end(lineage: &Path, out: &Path) -> Duration {
         String::from_utf8_lossy(&output.stderr)
     );
     started.elapsed()
-}
-
-fn scratch_left(parent: &Path) -> Vec<String> {
-    std::fs::read_dir(parent)
-        .expect("readable")
-        .flatten()
-        .map(|e| e.file_name().to_string_lossy().into_owned())
-        .filter(|n| n.contains("kindred-"))
-        .collect()
 }
 
 #[test]
@@ -185,7 +162,7 @@ fn kill_9_at_random_moments_never_leaves_a_mix() {
         "the run after the kills is complete"
     );
     assert_eq!(
-        scratch_left(tmp.path()),
+        scratch_beside(&out),
         Vec::<String>::new(),
         "no staging left"
     );

@@ -14,82 +14,30 @@ use kindred::mesh::glb::{GlbContent, write};
 use serde_json::Value;
 
 use crate::mesh::{grid, grid_founder};
-use crate::support::{golden, root};
+use crate::support::{Run, files as snapshot, golden, kindred, root, scratch_beside};
 
 fn kindred_bin() -> PathBuf {
     PathBuf::from(env!("CARGO_BIN_EXE_kindred"))
 }
 
-struct Run {
-    code: Option<i32>,
-    stdout: String,
-    stderr: String,
-}
-
 fn run(lineage: &str, out: &Path) -> Run {
-    let output = Command::new(kindred_bin())
-        .current_dir(root())
-        .args(["run", lineage, "--quiet", "--out"])
-        .arg(out)
-        .output()
-        .expect("kindred runs");
-    Run {
-        code: output.status.code(),
-        stdout: String::from_utf8_lossy(&output.stdout).into_owned(),
-        stderr: String::from_utf8_lossy(&output.stderr).into_owned(),
-    }
+    let out = out.to_str().expect("utf-8 temp path");
+    kindred(&["run", lineage, "--quiet", "--out", out])
 }
 
 #[track_caller]
 fn run_ok(lineage: &str, out: &Path) {
     let r = run(lineage, out);
-    assert_eq!(
-        r.code,
-        Some(0),
-        "kindred run {lineage} failed: {}",
-        r.stderr
-    );
-}
-
-/// Every file under `dir` (relative path -> bytes), hidden files included.
-fn snapshot(dir: &Path) -> BTreeMap<String, Vec<u8>> {
-    fn walk(base: &Path, dir: &Path, out: &mut BTreeMap<String, Vec<u8>>) {
-        for entry in std::fs::read_dir(dir).expect("readable folder") {
-            let path = entry.expect("entry").path();
-            if path.is_dir() {
-                walk(base, &path, out);
-            } else {
-                let rel = path
-                    .strip_prefix(base)
-                    .expect("under base")
-                    .display()
-                    .to_string();
-                out.insert(rel, std::fs::read(&path).expect("readable file"));
-            }
-        }
-    }
-    let mut out = BTreeMap::new();
-    walk(dir, dir, &mut out);
-    out
+    assert_eq!(r.code, 0, "kindred run {lineage} failed: {}", r.stderr);
 }
 
 #[track_caller]
-fn assert_same(what: &str, a: &BTreeMap<String, Vec<u8>>, b: &BTreeMap<String, Vec<u8>>) {
-    let names = |m: &BTreeMap<String, Vec<u8>>| m.keys().cloned().collect::<Vec<_>>();
+fn assert_same(what: &str, a: &BTreeMap<PathBuf, Vec<u8>>, b: &BTreeMap<PathBuf, Vec<u8>>) {
+    let names = |m: &BTreeMap<PathBuf, Vec<u8>>| m.keys().cloned().collect::<Vec<_>>();
     assert_eq!(names(a), names(b), "{what}: different files");
     for (k, v) in a {
-        assert!(b[k] == *v, "{what}: {k} differs");
+        assert!(b[k] == *v, "{what}: {} differs", k.display());
     }
-}
-
-/// Siblings of `out` that are not `out` itself (staging or swap folders).
-fn leftovers(out: &Path) -> Vec<String> {
-    let name = out.file_name().unwrap().to_string_lossy().into_owned();
-    std::fs::read_dir(out.parent().unwrap())
-        .unwrap()
-        .map(|e| e.unwrap().file_name().to_string_lossy().into_owned())
-        .filter(|n| *n != name && n.contains(&name))
-        .collect()
 }
 
 // ----------------------------------------------------------------- fixtures
@@ -440,10 +388,10 @@ fn runs_are_byte_identical_into_new_and_existing_folders() {
     run_ok("examples/case2.toml", &a);
     assert_same("a second run into the same folder", &first, &snapshot(&a));
     assert!(
-        leftovers(&a).is_empty() && leftovers(&b).is_empty(),
+        scratch_beside(&a).is_empty() && scratch_beside(&b).is_empty(),
         "left beside: {:?} {:?}",
-        leftovers(&a),
-        leftovers(&b)
+        scratch_beside(&a),
+        scratch_beside(&b)
     );
 }
 
@@ -534,9 +482,9 @@ fn a_killed_run_leaves_the_previous_output_or_the_new_one_never_a_mix() {
     run_ok(new_toml, &out);
     assert_same("a complete run after the kills", &new, &snapshot(&out));
     assert!(
-        leftovers(&out).is_empty(),
+        scratch_beside(&out).is_empty(),
         "left beside the output: {:?}",
-        leftovers(&out)
+        scratch_beside(&out)
     );
 }
 
@@ -554,7 +502,7 @@ fn bad(name: &str, code: i32, mentions: &[&str]) {
     let r = run(&lineage, &out);
     assert_eq!(
         r.code,
-        Some(code),
+        i32::from(code),
         "{lineage}: exit code; stderr: {}",
         r.stderr
     );
@@ -577,9 +525,9 @@ fn bad(name: &str, code: i32, mentions: &[&str]) {
         &snapshot(&out),
     );
     assert!(
-        leftovers(&out).is_empty(),
+        scratch_beside(&out).is_empty(),
         "{lineage}: left beside the output: {:?}",
-        leftovers(&out)
+        scratch_beside(&out)
     );
     golden(&format!("run/{name}.txt"), &r.stderr);
 }

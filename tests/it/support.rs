@@ -2,6 +2,7 @@
 
 #![allow(dead_code)]
 
+use std::collections::BTreeMap;
 use std::path::{Path, PathBuf};
 
 use kindred::lineage::Lineage;
@@ -141,4 +142,72 @@ pub fn diff(expected: &str, actual: &str) -> String {
         out.push_str("(trailing newline differs)\n");
     }
     out
+}
+
+/// The outcome of one run of the `kindred` binary.
+pub struct Run {
+    /// Exit code (-1 when killed by a signal).
+    pub code: i32,
+    /// Standard output.
+    pub stdout: String,
+    /// Standard error.
+    pub stderr: String,
+}
+
+/// The real `kindred` binary as a command, run in the repository root.
+pub fn kindred_command() -> std::process::Command {
+    let mut command = std::process::Command::new(env!("CARGO_BIN_EXE_kindred"));
+    command.current_dir(root());
+    command
+}
+
+/// Runs `kindred ARGS` in the repository root and collects its outcome.
+pub fn kindred(args: &[&str]) -> Run {
+    let output = kindred_command().args(args).output().expect("kindred runs");
+    Run {
+        code: output.status.code().unwrap_or(-1),
+        stdout: String::from_utf8_lossy(&output.stdout).into_owned(),
+        stderr: String::from_utf8_lossy(&output.stderr).into_owned(),
+    }
+}
+
+/// `f` of every file under `dir` (the whole tree, hidden files too), by path
+/// relative to `dir`.
+pub fn files_with<T>(dir: &Path, f: impl Fn(&[u8]) -> T) -> BTreeMap<PathBuf, T> {
+    let mut out = BTreeMap::new();
+    let mut stack = vec![dir.to_path_buf()];
+    while let Some(d) = stack.pop() {
+        let Ok(entries) = std::fs::read_dir(&d) else {
+            continue;
+        };
+        for e in entries.flatten() {
+            let p = e.path();
+            if p.is_dir() {
+                stack.push(p);
+            } else {
+                let rel = p.strip_prefix(dir).expect("under dir").to_path_buf();
+                out.insert(rel, f(&std::fs::read(&p).expect("readable")));
+            }
+        }
+    }
+    out
+}
+
+/// Every file under `dir` with its bytes.
+pub fn files(dir: &Path) -> BTreeMap<PathBuf, Vec<u8>> {
+    files_with(dir, <[u8]>::to_vec)
+}
+
+/// kindred's staging or swap folders left beside the output folder `out`.
+pub fn scratch_beside(out: &Path) -> Vec<String> {
+    let parent = out.parent().expect("an output folder has a parent");
+    std::fs::read_dir(parent)
+        .map(|entries| {
+            entries
+                .flatten()
+                .map(|e| e.file_name().to_string_lossy().into_owned())
+                .filter(|n| n.contains(".kindred-"))
+                .collect()
+        })
+        .unwrap_or_default()
 }

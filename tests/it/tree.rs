@@ -1,14 +1,6 @@
 //! `kindred tree`: finding and calling Blender for the family-tree step.
 
-use std::process::Command;
-
-use crate::support::root;
-
-fn kindred() -> Command {
-    let mut c = Command::new(env!("CARGO_BIN_EXE_kindred"));
-    c.current_dir(root());
-    c
-}
+use crate::support::kindred_command as kindred;
 
 #[test]
 fn tree_builds_a_blend_with_the_real_blender() {
