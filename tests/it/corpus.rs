@@ -799,8 +799,7 @@ fn limit_distinct_alleles_is_an_error_not_a_panic() {
         ));
     }
     let err = kindred::config::load_str(&root().join("many.toml"), &text)
-        .err()
-        .expect("too many alleles is refused");
+        .expect_err("too many alleles is refused");
     assert_eq!(err.exit_code(), LINEAGE);
     assert!(err.to_string().contains("distinct alleles"), "{err}");
 }

@@ -500,12 +500,7 @@ fn bad(name: &str, code: i32, mentions: &[&str]) {
     let before = snapshot(&out);
     let lineage = format!("tests/lineages/mesh/bad_{name}.toml");
     let r = run(&lineage, &out);
-    assert_eq!(
-        r.code,
-        i32::from(code),
-        "{lineage}: exit code; stderr: {}",
-        r.stderr
-    );
+    assert_eq!(r.code, code, "{lineage}: exit code; stderr: {}", r.stderr);
     assert_eq!(r.stdout, "", "{lineage}: nothing on stdout");
     assert!(
         !r.stderr.contains("panicked"),
