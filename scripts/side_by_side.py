@@ -12,7 +12,9 @@ examples/founders, 18 shape genes, region expression) and the same disk, for
 each N it measures, each in its own child process (wall time and peak RSS from
 wait4), each into a fresh folder after a `sync`:
 
-  raw     writing the same files (count and sizes) as kindred's output;
+  raw     writing the same files (count and sizes) as kindred's output, with
+          one writer and with one per core (the faster is the baseline; only
+          the writes are timed, not the writer's start-up);
   kindred `target/release/kindred run LINEAGE --out DIR`;
   numpy   the same children as a vectorised numpy program (founder GLBs read,
           sex averages, displacements and zones from the regions TOML, each
@@ -54,18 +56,23 @@ SCRATCH = os.path.join(ROOT, "target", "side_by_side")
 
 
 def measured(cmd, env=None):
-    """Runs cmd as a child; returns (seconds, peak RSS in MiB, stdout)."""
+    """Runs cmd as a child; returns (seconds, peak RSS in MiB, stdout).
+
+    The peak RSS comes from GNU time (`/usr/bin/time -f %M`), which starts
+    the command from its own small process: a child forked from this Python
+    would report at least this process's RSS (Linux keeps the high-water mark
+    across exec)."""
     os.sync()
+    rss_file = os.path.join(SCRATCH, "rss.txt")
     start = time.perf_counter()
-    p = subprocess.Popen(cmd, stdout=subprocess.PIPE, stderr=subprocess.PIPE, env=env)
-    out = p.stdout.read()
-    err = p.stderr.read()
-    _, status, usage = os.wait4(p.pid, 0)
+    p = subprocess.run(["/usr/bin/time", "-f", "%M", "-o", rss_file] + cmd, capture_output=True, env=env)
     seconds = time.perf_counter() - start
-    if status != 0:
-        sys.stderr.write(err.decode(errors="replace"))
-        raise SystemExit(f"failed ({status}): {' '.join(cmd)}")
-    return seconds, usage.ru_maxrss / 1024.0, out.decode(errors="replace")
+    if p.returncode != 0:
+        sys.stderr.write(p.stderr.decode(errors="replace"))
+        raise SystemExit(f"failed ({p.returncode}): {' '.join(cmd)}")
+    with open(rss_file) as f:
+        kib = int(f.read().split()[-1])
+    return seconds, kib / 1024.0, p.stdout.decode(errors="replace")
 
 
 def fresh(path):
@@ -97,6 +104,18 @@ def loadavg():
     return os.getloadavg()
 
 
+def machine():
+    def out(cmd):
+        try:
+            return subprocess.run(cmd, capture_output=True, text=True).stdout.strip()
+        except OSError:
+            return ""
+
+    model = [l.split(":", 1)[1].strip() for l in out(["lscpu"]).splitlines() if l.startswith("Model name")]
+    return {"cpu": model[0] if model else "", "cores": os.cpu_count(), "kernel": os.uname().release,
+            "df": out(["df", "-h", ROOT]).splitlines()[-1:], "memory_kib": out(["grep", "MemTotal", "/proc/meminfo"])}
+
+
 # --------------------------------------------------------------- raw worker
 
 
@@ -108,8 +127,12 @@ def worker_raw(listing, out, threads="1"):
 
     with open(listing) as f:
         files = json.load(f)
-    payload = bytes(i * 31 % 251 for i in range(max(s for _, s in files)))
+    biggest = max(s for _, s in files)
+    payload = (bytes(range(251)) * (biggest // 251 + 1))[:biggest]
     views = {s: memoryview(payload)[:s] for s in {s for _, s in files}}
+    # Timed from here: only the writes (not Python's start-up), so the
+    # baseline is as fast as it can be.
+    start = time.perf_counter()
     os.makedirs(os.path.join(out, "individuals"))
 
     def put(item):
@@ -128,6 +151,7 @@ def worker_raw(listing, out, threads="1"):
         fd = os.open(d, os.O_RDONLY)
         os.fsync(fd)
         os.close(fd)
+    print(json.dumps({"write_s": time.perf_counter() - start}))
 
 
 # --------------------------------------------------------------- shared model (numpy, bpy)
@@ -484,21 +508,28 @@ def svg_plot(results, path):
     parts = [f'<svg xmlns="http://www.w3.org/2000/svg" width="{2 * W}" height="{H + 40}" '
              'font-family="sans-serif" font-size="12">', '<rect width="100%" height="100%" fill="white"/>']
 
-    def panel(x0, title, series, ylabel):
+    def panel(x0, title, series, ylabel, log=True):
         vals = [r[k] for r in rows for _, _, k in series if r.get(k)]
         ns = [r["n"] for r in rows]
         lx0, lx1 = math.log10(min(ns)) - 0.1, math.log10(max(ns)) + 0.1
-        ly0, ly1 = math.floor(math.log10(min(vals))), math.ceil(math.log10(max(vals)))
-        if ly1 == ly0:
-            ly1 += 1
         X = lambda n: x0 + pad + (math.log10(n) - lx0) / (lx1 - lx0) * (W - pad - 20)
-        Y = lambda v: 20 + (ly1 - math.log10(v)) / (ly1 - ly0) * (H - pad)
+        if log:
+            ly0, ly1 = math.floor(math.log10(min(vals))), math.ceil(math.log10(max(vals)))
+            if ly1 == ly0:
+                ly1 += 1
+            Y = lambda v: 20 + (ly1 - math.log10(v)) / (ly1 - ly0) * (H - pad)
+            ticks = [10 ** e for e in range(ly0, ly1 + 1)]
+        else:
+            step = 10 ** math.floor(math.log10(max(vals)))
+            top = step * math.ceil(max(vals) * 1.15 / step)
+            Y = lambda v: 20 + (1 - v / top) * (H - pad)
+            ticks = [step * k for k in range(int(top / step) + 1)]
         parts.append(f'<text x="{x0 + W / 2}" y="14" text-anchor="middle" font-weight="bold">{title}</text>')
         parts.append(f'<rect x="{x0 + pad}" y="20" width="{W - pad - 20}" height="{H - pad}" fill="none" stroke="#888"/>')
-        for e in range(ly0, ly1 + 1):
-            y = Y(10 ** e)
+        for t in ticks:
+            y = Y(t)
             parts.append(f'<line x1="{x0 + pad}" x2="{x0 + W - 20}" y1="{y}" y2="{y}" stroke="#eee"/>')
-            parts.append(f'<text x="{x0 + pad - 4}" y="{y + 4}" text-anchor="end">{10 ** e:g}</text>')
+            parts.append(f'<text x="{x0 + pad - 4}" y="{y + 4}" text-anchor="end">{t:g}</text>')
         for n in ns:
             parts.append(f'<text x="{X(n)}" y="{H - pad + 36}" text-anchor="middle">{n:,}</text>')
         parts.append(f'<text x="{x0 + W / 2}" y="{H - pad + 52}" text-anchor="middle">individuals</text>')
@@ -513,10 +544,11 @@ def svg_plot(results, path):
                          + " ".join(f"{x:.1f},{y:.1f}" for x, y in pts) + '"/>')
             for x, y in pts:
                 parts.append(f'<circle cx="{x:.1f}" cy="{y:.1f}" r="3" fill="{colour}"/>')
-            parts.append(f'<text x="{x0 + pad + 8}" y="{36 + 15 * i}" fill="{colour}">{label}</text>')
+            parts.append(f'<text x="{x0 + W - 28}" y="{H - pad + 8 - 15 * (len(series) - i)}" '
+                         f'text-anchor="end" fill="{colour}">{label}</text>')
 
     panel(0, "wall time", series_t, "seconds (log)")
-    panel(W, "peak memory (RSS)", series_m, "MiB (log)")
+    panel(W, "peak memory (RSS)", series_m, "MiB", log=False)
     parts.append("</svg>")
     with open(path, "w") as f:
         f.write("\n".join(parts) + "\n")
@@ -546,7 +578,8 @@ def main():
     os.makedirs(SCRATCH, exist_ok=True)
     py = sys.executable
     me = os.path.abspath(__file__)
-    results = {"date": time.strftime("%Y-%m-%d %H:%M:%S %Z"), "load_before": loadavg(), "sizes": []}
+    results = {"date": time.strftime("%Y-%m-%d %H:%M:%S %Z"), "load_before": loadavg(), "sizes": [],
+               "machine": machine()}
     jobs = ["--jobs", str(a.jobs)] if a.jobs else []
     bpy_manifest = None
     for n in [int(s) for s in a.sizes.split(",")]:
@@ -569,12 +602,12 @@ def main():
         raw_t, raw2_t, kin_t, kin_m, raw_m = [], [], [], [], []
         for _ in range(repeats):
             fresh(ro)
-            t, m, _ = measured([py, me, "--worker", "raw", listing, ro, "1"])
-            raw_t.append(t)
+            _, m, out = measured([py, me, "--worker", "raw", listing, ro, "1"])
+            raw_t.append(json.loads(out)["write_s"])
             raw_m.append(m)
             fresh(ro)
-            t, _, _ = measured([py, me, "--worker", "raw", listing, ro, str(os.cpu_count())])
-            raw2_t.append(t)
+            _, _, out = measured([py, me, "--worker", "raw", listing, ro, str(os.cpu_count())])
+            raw2_t.append(json.loads(out)["write_s"])
             fresh(ro)
             fresh(ko)
             t, m, _ = measured([KINDRED, "run", "-q", lineage, "--out", ko] + jobs)
@@ -596,6 +629,7 @@ def main():
             row["numpy_s"], row["numpy_rss_mib"] = t, m
             row["numpy_over_kindred"] = t / row["kindred_s"]
             row["numpy_max_position_diff_m"] = compare_numpy(ko, no)
+            print(f"numpy vs kindred, largest position difference: {row['numpy_max_position_diff_m']:.2g} m", flush=True)
             fresh(no)
         fresh(ko)
         results["sizes"].append(row)

@@ -106,13 +106,16 @@ pub fn breed(
     let n = pedigree.persons.len();
     let mut genotypes: Vec<Option<Genotype>> = vec![None; n];
     let mut pools: Vec<Option<CouplePools>> = (0..pedigree.couples.len()).map(|_| None).collect();
+    // Children still to breed per couple: a couple's pools are dropped after
+    // its last child, so memory stays flat in the number of couples.
+    let mut left: Vec<usize> = pedigree.couples.iter().map(|c| c.children.len()).collect();
     for &p in &pedigree.order {
         let person = &pedigree.persons[p];
         let genotype = match (&person.kind, pedigree.parents[p]) {
             (PersonKind::Founder { genotype, .. }, _) => genotype.clone(),
             (PersonKind::Child { .. }, Some(c)) => {
                 let couple = &pedigree.couples[c];
-                let pools = pools[c].get_or_insert_with(|| {
+                let pool = pools[c].get_or_insert_with(|| {
                     let genotype_of = |i: usize| {
                         genotypes[i]
                             .as_ref()
@@ -133,7 +136,12 @@ pub fn breed(
                     )
                 });
                 let mut rng = rng_for(seed, &["child", &person.id]);
-                pools.child(genome, alleles, &mut rng, pedigree.required_sex[p])
+                let child = pool.child(genome, alleles, &mut rng, pedigree.required_sex[p]);
+                left[c] -= 1;
+                if left[c] == 0 {
+                    pools[c] = None;
+                }
+                child
             }
             (PersonKind::Child { .. }, None) => unreachable!("a validated pedigree has no orphans"),
         };
