@@ -231,9 +231,15 @@ fn good_output() -> (tempfile::TempDir, PathBuf, BTreeMap<PathBuf, Vec<u8>>) {
 fn expect_failure(lineage: &str, name: &str, code: u8, extra: &[&str], scrub: Option<&Path>) {
     let (tmp, out, before) = good_output();
     let out_s = out.to_str().expect("utf-8 temp path");
-    let clean = |s: &str| match scrub {
-        Some(p) => s.replace(p.to_str().expect("utf-8"), "<tmp>"),
-        None => s.to_string(),
+    // Machine-specific folders (a symlink's target is shown resolved) become
+    // placeholders, so the goldens hold on every checkout.
+    let clean = |text: &str| {
+        let text = match scrub {
+            Some(p) => text.replace(p.to_str().expect("utf-8"), "<tmp>"),
+            None => text.to_string(),
+        };
+        let repo = root().canonicalize().expect("repository root");
+        text.replace(repo.to_str().expect("utf-8 repository path"), "<repo>")
     };
     let mut run_args = vec!["run", "-q", lineage, "--out", out_s];
     run_args.extend(extra);
