@@ -50,9 +50,8 @@ mod tests {
 
     #[test]
     fn derivation_is_frozen() {
-        // Changing this value changes every lineage's output: don't.
-        assert_eq!(derive(42, &["child", "ada"]), derive(42, &["child", "ada"]));
-        let first = derive(0, &[]);
-        assert_eq!(first, splitmix64(0xcbf2_9ce4_8422_2325 ^ splitmix64(0)));
+        // Every lineage's output depends on this value: changing the
+        // derivation changes everyone, so this test must fail first.
+        assert_eq!(derive(42, &["child", "ada"]), 0x3a5a_915e_5b5a_df82);
     }
 }
