@@ -164,7 +164,7 @@ fn poisson<R: Rng + ?Sized>(rng: &mut R, mean: f64) -> u32 {
     if mean <= 0.0 {
         return 0;
     }
-    let limit = (-mean).exp();
+    let limit = portable_exp(-mean);
     let mut product = rng.random::<f64>();
     let mut count = 0;
     while product > limit {
@@ -172,6 +172,31 @@ fn poisson<R: Rng + ?Sized>(rng: &mut R, mean: f64) -> u32 {
         product *= rng.random::<f64>();
     }
     count
+}
+
+/// `e^x` from `+ - * /` only. The maths library's `exp` may differ in its
+/// last bit between platforms, which could change a chiasma count and so a
+/// whole lineage; this gives the same bits everywhere. Halving is exact, the
+/// series converges to well below an ulp for `|y| <= 2^-10`, and squaring
+/// back `k` times costs about `2^k` ulps: far below what a comparison with
+/// uniform draws can notice.
+fn portable_exp(x: f64) -> f64 {
+    let mut y = x;
+    let mut halvings = 0;
+    while y.abs() > 1.0 / 1024.0 && halvings < 64 {
+        y /= 2.0;
+        halvings += 1;
+    }
+    let mut term = 1.0;
+    let mut sum = 1.0;
+    for i in 1..=8 {
+        term *= y / f64::from(i);
+        sum += term;
+    }
+    for _ in 0..halvings {
+        sum *= sum;
+    }
+    sum
 }
 
 /// Hands out random bits from 64-bit draws, so one meiosis of the default
@@ -201,5 +226,22 @@ impl BitSource {
         self.word >>= n;
         self.left -= n;
         out
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::portable_exp;
+
+    #[test]
+    fn portable_exp_agrees_with_libm() {
+        for x in [0.0, -1e-6, -0.1, -0.5, -1.0, -2.0, -5.0, -10.0, -20.0] {
+            let (ours, libm) = (portable_exp(x), f64::exp(x));
+            // Squaring back amplifies rounding: ~2^15 ulps at x = -20.
+            assert!(
+                (ours - libm).abs() <= 1e-10 * libm,
+                "exp({x}): {ours} vs {libm}"
+            );
+        }
     }
 }
