@@ -9,7 +9,7 @@
 //! 4. stream the manifest, then swap the staging folder in ([`crate::output`]).
 
 use std::collections::BTreeMap;
-use std::hash::{DefaultHasher, Hash, Hasher};
+use std::hash::{Hash, Hasher};
 use std::io::{BufWriter, Write};
 use std::path::{Path, PathBuf};
 use std::time::Instant;
@@ -30,6 +30,7 @@ use crate::mesh::model::{Model, ModelInputs};
 use crate::mesh::topology::{ADVICE, first_difference};
 use crate::mesh::{MeshFile, Topology};
 use crate::output::{MANIFEST, STATE, Staging};
+use crate::seed::StableHasher;
 
 /// How to build.
 #[derive(Clone, Debug, Default)]
@@ -352,7 +353,7 @@ fn job<'a>(
         colours,
     } = details(lineage, model, family, person);
 
-    let mut h = DefaultHasher::new();
+    let mut h = StableHasher::default();
     global.hash(&mut h);
     extras.to_string().hash(&mut h);
     for (m, c) in &colours {
@@ -576,7 +577,7 @@ fn previous_fingerprints(out: &Path) -> BTreeMap<String, u64> {
 /// Hash of everything shared by all individuals: kindred's version, the
 /// settings, topology, averages and zones.
 fn model_fingerprint(lineage: &Lineage, model: &Model) -> u64 {
-    let mut h = DefaultHasher::new();
+    let mut h = StableHasher::default();
     env!("CARGO_PKG_VERSION").hash(&mut h);
     format!("{:?}{:?}", lineage.mesh.expression, lineage.mesh.normals).hash(&mut h);
     model.fingerprint(&mut h);
@@ -584,7 +585,7 @@ fn model_fingerprint(lineage: &Lineage, model: &Model) -> u64 {
 }
 
 fn founder_fingerprint(model: &Model, founder: usize) -> u64 {
-    let mut h = DefaultHasher::new();
+    let mut h = StableHasher::default();
     let (p, n) = model.founder(founder);
     for v in p.iter().chain(n) {
         v.to_array().map(f32::to_bits).hash(&mut h);

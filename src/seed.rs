@@ -8,13 +8,39 @@
 use rand::SeedableRng;
 use rand_chacha::ChaCha8Rng;
 
+/// FNV-1a 64 as a [`std::hash::Hasher`]: unlike std's `DefaultHasher`, its
+/// output is fixed by its definition, so fingerprints stored in an output
+/// folder mean the same with every Rust version (on 64-bit little-endian
+/// machines, as `Hash` feeds integers in native byte order).
+#[derive(Clone, Copy, Debug)]
+pub struct StableHasher(u64);
+
+impl Default for StableHasher {
+    fn default() -> Self {
+        StableHasher(FNV_OFFSET)
+    }
+}
+
+impl std::hash::Hasher for StableHasher {
+    fn finish(&self) -> u64 {
+        splitmix64(self.0)
+    }
+
+    fn write(&mut self, bytes: &[u8]) {
+        for &b in bytes {
+            self.0 = (self.0 ^ u64::from(b)).wrapping_mul(FNV_PRIME);
+        }
+    }
+}
+
+const FNV_OFFSET: u64 = 0xcbf2_9ce4_8422_2325;
+const FNV_PRIME: u64 = 0x0000_0100_0000_01b3;
+
 /// The RNG used for every draw: portable and reproducible across platforms.
 pub type KindredRng = ChaCha8Rng;
 
 /// The seed of the stream named `parts` under the lineage `seed`.
 pub fn derive(seed: u64, parts: &[&str]) -> u64 {
-    const FNV_OFFSET: u64 = 0xcbf2_9ce4_8422_2325;
-    const FNV_PRIME: u64 = 0x0000_0100_0000_01b3;
     let mut hash = FNV_OFFSET ^ splitmix64(seed);
     for part in parts {
         for &byte in part.as_bytes().iter().chain(&[0xff]) {

@@ -395,6 +395,34 @@ fn runs_are_byte_identical_into_new_and_existing_folders() {
     );
 }
 
+/// FNV-1a: a hash fixed by its definition, unlike std's, for digests that
+/// must mean the same on every machine.
+fn fnv1a(bytes: &[u8]) -> u64 {
+    bytes.iter().fold(0xcbf2_9ce4_8422_2325, |h, &b| {
+        (h ^ u64::from(b)).wrapping_mul(0x0000_0100_0000_01b3)
+    })
+}
+
+/// The same inputs and seed give the same bytes on any machine: the digest
+/// of case1's and case2's outputs is committed, so a machine (or compiler,
+/// or dependency) that computes different bytes fails here.
+#[test]
+fn example_outputs_match_their_committed_digest() {
+    let out = outputs();
+    let mut digest = String::new();
+    for (name, dir) in [("case1", &out.case1), ("case2", &out.case2)] {
+        for (path, bytes) in snapshot(dir) {
+            digest.push_str(&format!(
+                "{name}/{} {} {:016x}\n",
+                path.display(),
+                bytes.len(),
+                fnv1a(&bytes)
+            ));
+        }
+    }
+    golden("run/example_digest.txt", &digest);
+}
+
 /// A bigger lineage on the MakeHuman founders (copied beside it: lineages
 /// may not name files outside their folder), `children` children of one couple.
 fn big_lineage(dir: &Path, seed: u64, children: usize) -> PathBuf {
