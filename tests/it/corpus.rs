@@ -19,41 +19,14 @@ use kindred::error::exit;
 use kindred::mesh::glb::{self, GlbContent};
 use kindred::mesh::{Primitive, Topology};
 
-use crate::support::{diff, files as snapshot, kindred, root};
+use crate::support::{files as snapshot, golden_file, kindred, root};
 
 const CORPUS: &str = "tests/corpus";
-
-fn blessing() -> bool {
-    std::env::var_os("KINDRED_BLESS").is_some_and(|v| v == "1")
-}
 
 /// Compares with (or, blessing, rewrites) a file under `tests/corpus/`.
 #[track_caller]
 fn golden_at(relative: &str, actual: &[u8]) {
-    let path = root().join(CORPUS).join(relative);
-    if blessing() {
-        if std::fs::read(&path).is_ok_and(|old| old == actual) {
-            return;
-        }
-        std::fs::create_dir_all(path.parent().expect("parent")).expect("create corpus dir");
-        std::fs::write(&path, actual).expect("write golden");
-        return;
-    }
-    let expected = std::fs::read(&path).unwrap_or_else(|_| {
-        panic!(
-            "missing {}; run with KINDRED_BLESS=1 to create it",
-            path.display()
-        )
-    });
-    if expected != actual {
-        panic!(
-            "{CORPUS}/{relative} differs (run with KINDRED_BLESS=1 to accept):\n{}",
-            diff(
-                &String::from_utf8_lossy(&expected),
-                &String::from_utf8_lossy(actual)
-            )
-        );
-    }
+    golden_file(&root().join(CORPUS).join(relative), actual);
 }
 
 // ------------------------------------------------------------ synthetic GLBs

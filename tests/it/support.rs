@@ -90,13 +90,22 @@ pub fn assert_binomial(what: &str, hits: u64, n: u64, p: f64) {
 /// `KINDRED_BLESS=1` rewrites it instead. Fails with a line diff.
 #[track_caller]
 pub fn golden(name: &str, actual: &str) {
-    let path = root().join("tests/golden").join(name);
+    golden_file(&root().join("tests/golden").join(name), actual.as_bytes());
+}
+
+/// Compares `actual` with the file at `path` (or, with `KINDRED_BLESS=1`,
+/// writes it when it differs). Fails with a line diff.
+#[track_caller]
+pub fn golden_file(path: &Path, actual: &[u8]) {
     if std::env::var_os("KINDRED_BLESS").is_some_and(|v| v == "1") {
+        if std::fs::read(path).is_ok_and(|old| old == actual) {
+            return;
+        }
         std::fs::create_dir_all(path.parent().expect("golden dir")).expect("create golden dir");
-        std::fs::write(&path, actual).expect("write golden");
+        std::fs::write(path, actual).expect("write golden");
         return;
     }
-    let expected = std::fs::read_to_string(&path).unwrap_or_else(|_| {
+    let expected = std::fs::read(path).unwrap_or_else(|_| {
         panic!(
             "missing golden file {}; run with KINDRED_BLESS=1 to create it",
             path.display()
@@ -105,8 +114,11 @@ pub fn golden(name: &str, actual: &str) {
     if expected != actual {
         panic!(
             "output differs from {} (run with KINDRED_BLESS=1 to accept):\n{}",
-            rel(&path),
-            diff(&expected, actual)
+            rel(path),
+            diff(
+                &String::from_utf8_lossy(&expected),
+                &String::from_utf8_lossy(actual)
+            )
         );
     }
 }
