@@ -21,7 +21,8 @@ pub const BLENDER_ENV: &str = "KINDRED_BLENDER";
 pub struct TreeOptions {
     /// The output folder of a run (holding `manifest.json`).
     pub output: PathBuf,
-    /// Where to save the `.blend` (default: `<output>/tree.blend`).
+    /// Where to save the `.blend` (default: `<output>.blend` beside the
+    /// output folder, which the next run replaces whole).
     pub blend: Option<PathBuf>,
     /// Where to render a PNG preview, if wanted.
     pub render: Option<PathBuf>,
@@ -74,7 +75,7 @@ pub fn tree(options: &TreeOptions) -> Result<PathBuf> {
     let blend = options
         .blend
         .clone()
-        .unwrap_or_else(|| options.output.join("tree.blend"));
+        .unwrap_or_else(|| beside(&options.output, "blend"));
     let script_dir = tempfile_dir(options.scratch.as_deref())?;
     let script = script_dir.join("kindred_tree.py");
     std::fs::write(&script, TREE_SCRIPT).map_err(|e| Error::io("write", &script, e))?;
@@ -114,6 +115,14 @@ pub fn tree(options: &TreeOptions) -> Result<PathBuf> {
         )));
     }
     Ok(blend)
+}
+
+/// `<folder>.<extension>` next to a folder (`out/case2` → `out/case2.blend`).
+fn beside(folder: &Path, extension: &str) -> PathBuf {
+    let name = folder
+        .file_name()
+        .map_or_else(|| "tree".into(), |n| n.to_string_lossy().into_owned());
+    folder.with_file_name(format!("{name}.{extension}"))
 }
 
 /// A fresh private folder for the script, inside `parent` if given.

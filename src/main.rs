@@ -50,7 +50,8 @@ enum Command {
     Tree {
         /// The output folder of `kindred run` (holding manifest.json).
         output: PathBuf,
-        /// Where to save the .blend (default: OUTPUT/tree.blend).
+        /// Where to save the .blend (default: OUTPUT.blend, beside the output folder,
+        /// which the next run replaces whole).
         #[arg(long)]
         blend: Option<PathBuf>,
         /// Render a PNG preview here.

@@ -22,8 +22,9 @@ fn tree_builds_a_blend_with_the_real_blender() {
         "kindred tree failed (is Debian's blender installed? run scripts/setup.sh): {}",
         String::from_utf8_lossy(&tree.stderr)
     );
-    let blend = out.join("tree.blend");
-    let bytes = std::fs::read(&blend).expect("tree.blend written");
+    // Beside the output folder, not in it: the next run replaces the folder.
+    let blend = dir.path().join("case1.blend");
+    let bytes = std::fs::read(&blend).expect("case1.blend written beside the output");
     assert!(
         bytes.starts_with(b"BLENDER"),
         "not a .blend file: {:?}",
