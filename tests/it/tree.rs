@@ -1,9 +1,11 @@
 //! `kindred tree`: finding and calling Blender for the family-tree step.
 
+use std::path::PathBuf;
+
 use crate::support::kindred_command as kindred;
 
-#[test]
-fn tree_builds_a_blend_with_the_real_blender() {
+/// A temporary folder holding case1's output in `case1/`.
+fn case1_output() -> (tempfile::TempDir, PathBuf) {
     let dir = tempfile::tempdir().expect("temp dir");
     let out = dir.path().join("case1");
     let run = kindred()
@@ -16,6 +18,12 @@ fn tree_builds_a_blend_with_the_real_blender() {
         "run failed: {}",
         String::from_utf8_lossy(&run.stderr)
     );
+    (dir, out)
+}
+
+#[test]
+fn tree_builds_a_blend_with_the_real_blender() {
+    let (dir, out) = case1_output();
     let tree = kindred().arg("tree").arg(&out).output().expect("tree");
     assert!(
         tree.status.success(),
@@ -34,14 +42,7 @@ fn tree_builds_a_blend_with_the_real_blender() {
 
 #[test]
 fn tree_says_clearly_when_blender_is_missing() {
-    let dir = tempfile::tempdir().expect("temp dir");
-    let out = dir.path().join("case1");
-    let run = kindred()
-        .args(["run", "examples/case1.toml", "-q", "--out"])
-        .arg(&out)
-        .output()
-        .expect("run");
-    assert!(run.status.success());
+    let (dir, out) = case1_output();
 
     let missing = kindred()
         .arg("tree")
