@@ -22,6 +22,7 @@ use crate::describe::{express, genotype_json, phenotype_json};
 use crate::error::{Error, Problem, Result};
 use crate::genetics::expression::Phenotype;
 use crate::genetics::family::Family;
+use crate::genetics::pedigree::Pedigree;
 use crate::genetics::{AlleleKind, Sex};
 use crate::layout::layout;
 use crate::lineage::{FileRef, Lineage};
@@ -91,9 +92,7 @@ pub fn load_assets_with(
     read_glb: &mut dyn FnMut(&Path) -> std::result::Result<MeshFile, GlbError>,
 ) -> std::result::Result<Assets, Vec<MeshProblem>> {
     let mut problems: Vec<MeshProblem> = Vec::new();
-    let founders: Vec<usize> = (0..lineage.pedigree.persons.len())
-        .filter(|&p| lineage.pedigree.is_founder(p))
-        .collect();
+    let founders: Vec<usize> = lineage.pedigree.founders().collect();
     let mut read =
         |file: &FileRef, field: String, problems: &mut Vec<MeshProblem>| -> Option<MeshFile> {
             match read_glb(&file.path) {
@@ -214,11 +213,10 @@ pub fn mesh_error(problems: Vec<MeshProblem>) -> Error {
 
 /// Builds the expression model from loaded assets.
 pub fn model(lineage: &Lineage, assets: &Assets) -> Result<Model> {
-    let sexes: Vec<Sex> = (0..assets.founders.len())
-        .map(|f| match lineage.pedigree.persons[f].kind {
-            crate::genetics::pedigree::PersonKind::Founder { sex, .. } => sex,
-            crate::genetics::pedigree::PersonKind::Child { .. } => Sex::Female,
-        })
+    let sexes: Vec<Sex> = lineage
+        .pedigree
+        .founders()
+        .filter_map(|f| lineage.pedigree.founder_sex(f))
         .collect();
     let inputs = ModelInputs {
         founders: &assets.founders,
@@ -255,7 +253,9 @@ pub fn build(lineage: &Lineage, model: &Model, options: &BuildOptions) -> Result
     let previous = previous_fingerprints(&options.out);
 
     let global = model_fingerprint(lineage, model);
-    let founder_prints: Vec<u64> = (0..model_founders(lineage))
+    let founder_prints: Vec<u64> = lineage
+        .pedigree
+        .founders()
         .map(|f| founder_fingerprint(model, f))
         .collect();
     let jobs: Vec<Job<'_>> = (0..lineage.pedigree.persons.len())
@@ -276,7 +276,7 @@ pub fn build(lineage: &Lineage, model: &Model, options: &BuildOptions) -> Result
             .map_init(
                 || (Vec::new(), Vec::new(), Vec::new()),
                 |(pos, nor, bytes), job| {
-                    let relative = format!("individuals/{}.glb", job.id);
+                    let relative = mesh_path(job.id);
                     let reused =
                         previous.get(job.id) == Some(&job.fingerprint) && staging.reuse(&relative);
                     if !reused {
@@ -315,12 +315,6 @@ pub fn build(lineage: &Lineage, model: &Model, options: &BuildOptions) -> Result
         reused,
         seconds: started.elapsed().as_secs_f64(),
     })
-}
-
-fn model_founders(lineage: &Lineage) -> usize {
-    (0..lineage.pedigree.persons.len())
-        .filter(|&p| lineage.pedigree.is_founder(p))
-        .count()
 }
 
 fn progress_bar(enabled: bool, len: u64) -> Option<indicatif::ProgressBar> {
@@ -379,15 +373,26 @@ fn job<'a>(
     }
 }
 
+/// Where an individual's GLB goes, relative to the output folder.
+fn mesh_path(id: &str) -> String {
+    format!("individuals/{id}.glb")
+}
+
+/// Father's and mother's ids as JSON (`null` for a founder), as the node
+/// extras and the manifest both write them.
+fn parents_json(pedigree: &Pedigree, person: usize) -> (Value, Value) {
+    match pedigree.parents_of(person) {
+        Some((f, m)) => (json!(pedigree.persons[f].id), json!(pedigree.persons[m].id)),
+        None => (Value::Null, Value::Null),
+    }
+}
+
 /// An individual's phenotype, node extras and material colours.
 fn details(lineage: &Lineage, model: &Model, family: &Family, person: usize) -> Details {
     let pedigree = &lineage.pedigree;
     let id = pedigree.persons[person].id.as_str();
     let phenotype = express(lineage, &family.genotypes[person]);
-    let (father, mother) = match pedigree.parents_of(person) {
-        Some((f, m)) => (json!(pedigree.persons[f].id), json!(pedigree.persons[m].id)),
-        None => (Value::Null, Value::Null),
-    };
+    let (father, mother) = parents_json(pedigree, person);
     let extras = json!({ "kindred": {
         "id": id,
         "sex": family.sexes[person].as_str(),
@@ -523,10 +528,7 @@ fn write_manifest(
     .map_err(io)?;
     for (k, job) in jobs.iter().enumerate() {
         let p = job.person;
-        let (father, mother) = match pedigree.parents_of(p) {
-            Some((f, m)) => (json!(pedigree.persons[f].id), json!(pedigree.persons[m].id)),
-            None => (Value::Null, Value::Null),
-        };
+        let (father, mother) = parents_json(pedigree, p);
         let entry = json!({
             "id": job.id,
             "sex": family.sexes[p].as_str(),
@@ -534,7 +536,7 @@ fn write_manifest(
             "founder": pedigree.is_founder(p),
             "father": father,
             "mother": mother,
-            "mesh": format!("individuals/{}.glb", job.id),
+            "mesh": mesh_path(job.id),
             "layout": layout[p],
             "genotype": genotype_json(lineage, &family.genotypes[p]),
             "phenotype": phenotype_json(lineage, &express(lineage, &family.genotypes[p])),

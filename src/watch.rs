@@ -568,24 +568,14 @@ impl<'a> Daemon<'a> {
                 entry.name = name;
                 entry.ok = Some(true);
                 entry.last = stable.then_some(now);
-                let seconds = clock.elapsed().as_secs_f64();
                 let line = format!(
-                    "ok, {} individuals ({} written, {} unchanged) in {seconds:.2} s",
-                    report.individuals, report.written, report.reused
+                    "ok, {} individuals ({} written, {} unchanged) in {:.2} s",
+                    report.individuals,
+                    report.written,
+                    report.reused,
+                    clock.elapsed().as_secs_f64()
                 );
-                let status = json!({
-                    "lineage": report.lineage,
-                    "file": display.display().to_string(),
-                    "state": "ok",
-                    "message": line,
-                    "started": rfc3339(started),
-                    "finished": rfc3339(SystemTime::now()),
-                    "seconds": seconds,
-                    "individuals": report.individuals,
-                    "written": report.written,
-                    "reused": report.reused,
-                    "build": entry.builds,
-                });
+                let status = status_json(entry, &display, started, clock, &line, Some(&report));
                 let name = entry.name.clone();
                 log(&format!("{name}: {line}"));
                 self.write_status(&name, &status);
@@ -601,19 +591,7 @@ impl<'a> Daemon<'a> {
                 entry.ok = Some(false);
                 entry.last = stable.then_some(now);
                 let message = error.to_string();
-                let status = json!({
-                    "lineage": entry.name,
-                    "file": display.display().to_string(),
-                    "state": "error",
-                    "message": message,
-                    "started": rfc3339(started),
-                    "finished": rfc3339(SystemTime::now()),
-                    "seconds": clock.elapsed().as_secs_f64(),
-                    "individuals": Value::Null,
-                    "written": Value::Null,
-                    "reused": Value::Null,
-                    "build": entry.builds,
-                });
+                let status = status_json(entry, &display, started, clock, &message, None);
                 let name = entry.name.clone();
                 log(&format!(
                     "{name}: error: {}",
@@ -746,6 +724,31 @@ impl<'a> Daemon<'a> {
             )),
         }
     }
+}
+
+/// The status file of one build: `ok` with the report's counts, or `error`
+/// with nulls.
+fn status_json(
+    entry: &Entry,
+    file: &Path,
+    started: SystemTime,
+    clock: Instant,
+    message: &str,
+    report: Option<&BuildReport>,
+) -> Value {
+    json!({
+        "lineage": report.map_or(entry.name.as_str(), |r| r.lineage.as_str()),
+        "file": file.display().to_string(),
+        "state": if report.is_some() { "ok" } else { "error" },
+        "message": message,
+        "started": rfc3339(started),
+        "finished": rfc3339(SystemTime::now()),
+        "seconds": clock.elapsed().as_secs_f64(),
+        "individuals": report.map(|r| r.individuals),
+        "written": report.map(|r| r.written),
+        "reused": report.map(|r| r.reused),
+        "build": entry.builds,
+    })
 }
 
 /// One log line on stderr.

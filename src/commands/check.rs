@@ -18,9 +18,7 @@ pub fn check(path: &Path, out: &mut dyn Write) -> Result<()> {
 pub fn check_with(path: &Path, load: &config::LoadOptions, out: &mut dyn Write) -> Result<()> {
     let lineage = config::load_with(path, load)?;
     let pedigree = &lineage.pedigree;
-    let founders = (0..pedigree.persons.len())
-        .filter(|&p| pedigree.is_founder(p))
-        .count();
+    let founders = pedigree.founders().count();
     let generations = pedigree.generation.iter().max().map_or(0, |g| g + 1);
     let mut text = format!(
         "{}: lineage '{}' is valid: {} founders, {} children, {} couples, {generations} generation{}; genome of {} genes on {} chromosomes ({} crossover)\n",

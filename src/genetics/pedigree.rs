@@ -155,6 +155,19 @@ impl Pedigree {
         matches!(self.persons[person].kind, PersonKind::Founder { .. })
     }
 
+    /// The founders' indices, in lineage order (they come first).
+    pub fn founders(&self) -> impl Iterator<Item = usize> + '_ {
+        (0..self.persons.len()).filter(|&p| self.is_founder(p))
+    }
+
+    /// A founder's declared sex; `None` for a child.
+    pub fn founder_sex(&self, person: usize) -> Option<Sex> {
+        match self.persons[person].kind {
+            PersonKind::Founder { sex, .. } => Some(sex),
+            PersonKind::Child { .. } => None,
+        }
+    }
+
     /// Father and mother of a person, if a child.
     pub fn parents_of(&self, person: usize) -> Option<(usize, usize)> {
         self.parents[person].map(|c| (self.couples[c].father, self.couples[c].mother))

@@ -508,14 +508,8 @@ fn watch_survives_a_soak_of_random_edits_and_ends_like_a_one_shot_run() {
     let drop = DropFolder::new();
     let mut daemon = Daemon::start(&drop, &["--settle", "300"]);
     drop.wait_ok(0);
-    let founders = [
-        "big_nose_male",
-        "long_face_female",
-        "big_ears_male",
-        "big_nose_female",
-        "wide_chin_male",
-        "asian_female",
-    ];
+    // The founders' meshes (the last two of MESHES are the averages).
+    let founders = &MESHES[..6];
     let sources: Vec<Vec<u8>> = fs::read_dir(root().join("examples/founders"))
         .unwrap()
         .filter_map(|e| e.ok())
