@@ -264,6 +264,24 @@ impl Validator<'_> {
         self.problems.push(p);
     }
 
+    /// Reads a file the lineage names at `name`; a failure is placed at that
+    /// name, with the resolved path.
+    fn read_named(
+        &self,
+        name: &Spanned<String>,
+        path: &Path,
+        what: &str,
+        field: &str,
+    ) -> std::result::Result<String, Problem> {
+        read_text(path, what).map_err(|p| {
+            self.source.problem(
+                name.span(),
+                field,
+                format!("{} ({})", p.message, path.display()),
+            )
+        })
+    }
+
     fn file_ref(&mut self, name: &Spanned<String>, field: &str) -> FileRef {
         self.confined(name, field);
         FileRef {
@@ -518,14 +536,9 @@ impl Validator<'_> {
                 return None;
             }
             let path = self.base.join(spec);
-            match read_text(&path, "the genome file") {
+            match self.read_named(name, &path, "the genome file", "lineage.genome") {
                 Ok(text) => parse_genome(&path, &text),
-                Err(mut p) => {
-                    p.location = self.source.at(name.span());
-                    p.field = "lineage.genome".into();
-                    p.message = format!("{} ({})", p.message, path.display());
-                    Err(vec![p])
-                }
+                Err(p) => Err(vec![p]),
             }
         };
         match result {
@@ -946,13 +959,8 @@ impl Validator<'_> {
             .filter(|f| self.confined(f, "mesh.regions"))
         {
             let path = self.base.join(file.get_ref());
-            match read_text(&path, "the regions file") {
-                Err(mut p) => {
-                    p.location = self.source.at(file.span());
-                    p.field = "mesh.regions".into();
-                    p.message = format!("{} ({})", p.message, path.display());
-                    self.problems.push(p);
-                }
+            match self.read_named(file, &path, "the regions file", "mesh.regions") {
+                Err(p) => self.problems.push(p),
                 Ok(text) => {
                     let source = Source {
                         path: &path,
