@@ -141,6 +141,8 @@ pub struct Lineage {
     pub mesh: MeshSettings,
     /// Things that are allowed but probably not meant (shown by `check`).
     pub warnings: Vec<Problem>,
+    /// The files read to build it besides the lineage file (genome, regions).
+    pub sources: Vec<PathBuf>,
 }
 
 impl Lineage {

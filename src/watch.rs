@@ -496,16 +496,15 @@ impl<'a> Daemon<'a> {
             allow_outside: false,
         };
         let loaded = config::load_with(&display, &confined);
-        let raw = raw_inputs(&display);
         let mut deps: BTreeSet<PathBuf> = BTreeSet::from([file.to_path_buf()]);
-        match (&loaded, &raw) {
-            (Ok(lineage), raw) => {
-                deps.extend(raw.iter().flatten().cloned());
-                deps.extend(lineage_inputs(lineage));
-            }
-            (Err(_), Some(raw)) => deps.extend(raw.iter().cloned()),
-            // Unreadable TOML: keep what it named last time.
-            (Err(_), None) => deps.extend(entry.deps.iter().cloned()),
+        match &loaded {
+            Ok(lineage) => deps.extend(lineage_inputs(lineage)),
+            // Read what it names from the raw TOML so that fixing any of
+            // them retries; unreadable TOML: keep what it named last time.
+            Err(_) => match raw_inputs(&display) {
+                Some(raw) => deps.extend(raw),
+                None => deps.extend(entry.deps.iter().cloned()),
+            },
         }
         let deps: BTreeSet<PathBuf> = deps.iter().map(|d| absolute(d)).collect();
         let now: BTreeMap<PathBuf, Stamp> = deps.iter().map(|d| (d.clone(), stamp(d))).collect();
@@ -850,12 +849,8 @@ fn region_weights(table: &toml::Table, base: &Path, out: &mut Vec<PathBuf>) {
 
 /// The files a validated lineage names (meshes, averages, weight maps).
 fn lineage_inputs(lineage: &Lineage) -> Vec<PathBuf> {
-    let mut out: Vec<PathBuf> = lineage
-        .meshes
-        .iter()
-        .flatten()
-        .map(|f| f.path.clone())
-        .collect();
+    let mut out: Vec<PathBuf> = lineage.sources.clone();
+    out.extend(lineage.meshes.iter().flatten().map(|f| f.path.clone()));
     out.extend(
         [&lineage.mesh.female_average, &lineage.mesh.male_average]
             .into_iter()

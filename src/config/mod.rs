@@ -141,6 +141,7 @@ pub fn load_str_with(path: &Path, text: &str, options: &LoadOptions) -> Result<L
         base,
         root,
         problems: Vec::new(),
+        read: Vec::new(),
     };
     let lineage = v.lineage(file);
     let mut problems = v.problems;
@@ -158,6 +159,8 @@ struct Validator<'a> {
     /// Where named files must stay (`None`: anywhere).
     root: Option<Root>,
     problems: Vec<Problem>,
+    /// Files read besides the lineage file (genome, regions).
+    read: Vec<PathBuf>,
 }
 
 /// The folder a lineage's files are confined to.
@@ -267,12 +270,13 @@ impl Validator<'_> {
     /// Reads a file the lineage names at `name`; a failure is placed at that
     /// name, with the resolved path.
     fn read_named(
-        &self,
+        &mut self,
         name: &Spanned<String>,
         path: &Path,
         what: &str,
         field: &str,
     ) -> std::result::Result<String, Problem> {
+        self.read.push(path.to_path_buf());
         read_text(path, what).map_err(|p| {
             self.source.problem(
                 name.span(),
@@ -500,6 +504,7 @@ impl Validator<'_> {
             meshes,
             mesh,
             warnings,
+            sources: std::mem::take(&mut self.read),
         })
     }
 
@@ -974,6 +979,7 @@ impl Validator<'_> {
                                 base: path.parent().unwrap_or(Path::new("")).to_path_buf(),
                                 root: self.root.clone(),
                                 problems: Vec::new(),
+                                read: Vec::new(),
                             };
                             sub.regions(&parsed.region, genome, &mut regions, Some(&self.source));
                             self.problems.extend(sub.problems);
