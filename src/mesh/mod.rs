@@ -1,18 +1,22 @@
 //! The mesh side: founder GLBs in, expressed individuals out.
 //!
 //! - [`glb`]: reading and writing GLB files;
+//! - [`frames`]: similarity frames (where a part of a mesh sits);
 //! - [`topology`]: the shared-topology check across founders;
 //! - [`regions`]: influence zones of the shape genes (landmarks, weight maps);
 //! - [`model`]: the expression model (sex averages, allele displacements) and
 //!   the expression of one individual's mesh;
-//! - [`normals`]: normal recomputation welded across UV seams.
+//! - [`normals`]: normal recomputation welded across UV seams;
+//! - [`quality`]: surface measures of expressed meshes against the founders.
 //!
 //! Every founder shares one [`Topology`]; a mesh is then just its positions
 //! and normals, concatenated over primitives.
 
+pub mod frames;
 pub mod glb;
 pub mod model;
 pub mod normals;
+pub mod quality;
 pub mod regions;
 pub mod topology;
 

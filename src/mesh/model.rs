@@ -4,17 +4,40 @@
 //!
 //! - the female and male averages (given, or the mean of the founders of each
 //!   sex, or of all founders when a sex has none);
-//! - each founder's allele as a displacement from the average of its own sex,
-//!   so an allele expressed in a child of the other sex is "the same feature,
-//!   in that sex's form";
-//! - the zones of the shape genes ([`super::regions`]).
+//! - each founder's displacement from the average of its own sex, so an
+//!   allele expressed in a child of the other sex is "the same feature, in
+//!   that sex's form";
+//! - the zones of the shape genes ([`super::regions`]) and, per zone and
+//!   founder, the founder's **local feature**: its zone with the global part
+//!   taken out.
 //!
-//! `region` expression: `child = avg[sex] + Σ_gene Σ_vertex w_gene(v) · Σ_allele x_allele · D_allele(v)`.
-//! `landmark` expression (the paper's Figure 10): each landmark's displacement
-//! `v` moves the vertices within `R` of it by `v (R - d) / R`.
+//! A founder differs from the average globally (stature, proportions, where
+//! the head sits) and locally (the nose, the chin). The global part is
+//! inherited through the `rest` gene (e.g. `body_shape`): a child starts as
+//! its body allele's founder in the child's sex form, `avg[sex] + D_body`.
+//! Each local gene then swaps the body founder's feature in its zone for the
+//! expressed allele's. A feature is measured in the frame of the zone's
+//! surroundings: the similarity (rotation, scale, translation; [`frames`])
+//! that best maps the average's surroundings of the zone onto the founder's
+//! is undone before the feature is taken, and the body founder's frame is
+//! applied when it is placed. So a nose carries no offset of the head it came
+//! from, and two neighbouring zones from founders of different statures meet
+//! without a seam:
+//!
+//! `child(v) = avg[sex](v) + D_body(v) + Σ_zones w(v) · F_body (ℓ_allele(v) − ℓ_body(v))`
+//!
+//! with `ℓ_f(v) = T_f⁻¹(founder_f(v)) − avg(v)` and `F_body` the linear part
+//! of the body founder's frame. A founder crossed with itself gets back its
+//! own mesh (every difference is zero). Without a `rest` gene there is no
+//! global part: the child is `avg[sex] + Σ w(v) · ℓ_allele(v)`.
+//!
+//! `landmark` expression (the paper's Figure 10) uses the same global part
+//! and frames, but moves each landmark's sphere rigidly: the landmark's local
+//! displacement `v` moves the vertices within `R` of it by `v (R − d) / R`.
 
-use glam::Vec3;
+use glam::{Mat3, Vec3};
 
+use super::frames::{self, Similarity};
 use super::normals::{Welds, recompute, unit_or};
 use super::regions::{
     Landmark, Zone, landmark_zone, normalise, read_weight_map, resolve_landmark, sphere,
@@ -25,13 +48,48 @@ use crate::genetics::expression::ShapeExpression;
 use crate::genetics::{AlleleKind, AlleleTable, GeneIndex, Sex};
 use crate::lineage::{ExpressionModel, Lineage, NormalModel, RegionSource};
 
+/// A zone's surroundings, whose placement is taken out of its features:
+/// every vertex within `max(SUPPORT_FACTOR × extent, SUPPORT_SHARE × the
+/// mesh's bounding-box diagonal)` of the zone's weighted centre, where
+/// `extent` is the zone's own radius about that centre. Large enough that a
+/// feature (a nose) barely moves its frame, so the frame is that of the body
+/// part it sits on (the head).
+const SUPPORT_FACTOR: f32 = 2.0;
+/// See [`SUPPORT_FACTOR`].
+const SUPPORT_SHARE: f32 = 0.1;
+
+/// How a founder's zone sits relative to the average's: the linear part of
+/// its frame, for positions and for normals.
+#[derive(Clone, Copy, Debug)]
+struct Placement {
+    /// `scale · rotation`.
+    linear: Mat3,
+    /// `rotation`.
+    rotation: Mat3,
+}
+
+/// One local gene's zone with every founder's feature in it.
+#[derive(Clone, Debug)]
+struct LocalZone {
+    zone: Zone,
+    /// Per founder.
+    placements: Vec<Placement>,
+    /// Per founder, per zone vertex (in `zone.weights` order): the local
+    /// feature `ℓ_f(v)` and the normal's `R_f⁻¹ n_f(v) − n_avg(v)`.
+    features: Vec<Vec<Vec3>>,
+    normal_features: Vec<Vec<Vec3>>,
+}
+
 /// One landmark of a gene in `landmark` expression.
 #[derive(Clone, Debug)]
 struct LandmarkZone {
-    gene: GeneIndex,
+    /// Index into the local zones.
+    zone: usize,
     landmark: Landmark,
     /// Sphere on the female and the male average.
     spheres: [Vec<(u32, f32)>; 2],
+    /// Per founder: the local feature at the landmark's vertex.
+    features: Vec<Vec3>,
 }
 
 /// Everything needed to express any individual of a lineage.
@@ -49,7 +107,9 @@ pub struct Model {
     normal_deltas: Vec<Vec<Vec3>>,
     /// Per founder: its own mesh, written as is for the founder itself.
     founders: Vec<(Vec<Vec3>, Vec<Vec3>)>,
-    zones: Vec<Zone>,
+    /// The gene that carries the global shape (the `rest` region), if any.
+    global: Option<GeneIndex>,
+    zones: Vec<LocalZone>,
     landmarks: Vec<LandmarkZone>,
     welds: Welds,
     /// Share of the founders' variation that no gene covers (0..=1).
@@ -75,6 +135,12 @@ fn slot(sex: Sex) -> usize {
         Sex::Male => 1,
     }
 }
+
+/// A zone's `(vertex, weight)` and one value per zone vertex.
+pub type ZoneValues<'a> = (&'a [(u32, f32)], &'a [Vec3]);
+
+/// One gene's expressed alleles as `(founder, weight)`, weights > 0.
+type Mix = Vec<(usize, f32)>;
 
 impl Model {
     /// Builds the model. Meshes must already share one topology.
@@ -140,25 +206,18 @@ impl Model {
         let averages = [female, male];
         let average_normals = [female_n, male_n];
 
+        let difference = |a: &[Vec3], b: &[Vec3]| -> Vec<Vec3> {
+            a.iter().zip(b).map(|(a, b)| *a - *b).collect()
+        };
         let displacements: Vec<Vec<Vec3>> = founders
             .iter()
             .zip(inputs.sexes)
-            .map(|((p, _), &s)| {
-                p.iter()
-                    .zip(&averages[slot(s)])
-                    .map(|(a, b)| *a - *b)
-                    .collect()
-            })
+            .map(|((p, _), &s)| difference(p, &averages[slot(s)]))
             .collect();
         let normal_deltas: Vec<Vec<Vec3>> = founders
             .iter()
             .zip(inputs.sexes)
-            .map(|((_, q), &s)| {
-                q.iter()
-                    .zip(&average_normals[slot(s)])
-                    .map(|(a, b)| *a - *b)
-                    .collect()
-            })
+            .map(|((_, q), &s)| difference(q, &average_normals[slot(s)]))
             .collect();
 
         // Zones and landmarks sit on the mean of the two sex averages: with
@@ -171,7 +230,7 @@ impl Model {
             .collect();
         let mut problems = Vec::new();
         let mut zones = Vec::new();
-        let mut landmarks = Vec::new();
+        let mut landmark_defs = Vec::new();
         let mut rest = None;
         for region in &lineage.mesh.regions {
             let field = format!("region.{}", lineage.genome.genes[region.gene].name);
@@ -193,17 +252,11 @@ impl Model {
                             Err(p) => problems.push(p),
                         }
                     }
-                    for l in &resolved {
-                        landmarks.push(LandmarkZone {
-                            gene: region.gene,
-                            landmark: l.clone(),
-                            spheres: [sphere(&averages[0], l), sphere(&averages[1], l)],
-                        });
-                    }
                     zones.push(Zone {
                         gene: region.gene,
                         weights: landmark_zone(&reference, &resolved),
                     });
+                    landmark_defs.extend(resolved.into_iter().map(|l| (region.gene, l)));
                 }
             }
         }
@@ -212,6 +265,64 @@ impl Model {
         }
         let (zones, left) = normalise(zones, rest, n);
         let uncovered = uncovered_variation(&founders, &mean, &left);
+
+        let diagonal = bounding_diagonal(&reference);
+        let local: Vec<LocalZone> = zones
+            .into_iter()
+            .filter(|z| Some(z.gene) != rest)
+            .map(|zone| {
+                let support = support(&reference, &zone, diagonal);
+                let mut placements = Vec::new();
+                let mut features = Vec::new();
+                let mut normal_features = Vec::new();
+                for (f, (p, q)) in founders.iter().enumerate() {
+                    let s = slot(inputs.sexes[f]);
+                    let frame = frames::fit(&averages[s], p, &support);
+                    let placement = placement(&frame);
+                    let inverse = placement.rotation.transpose();
+                    features.push(
+                        zone.weights
+                            .iter()
+                            .map(|&(v, _)| frame.unapply(p[v as usize]) - averages[s][v as usize])
+                            .collect(),
+                    );
+                    normal_features.push(
+                        zone.weights
+                            .iter()
+                            .map(|&(v, _)| inverse * q[v as usize] - average_normals[s][v as usize])
+                            .collect(),
+                    );
+                    placements.push(placement);
+                }
+                LocalZone {
+                    zone,
+                    placements,
+                    features,
+                    normal_features,
+                }
+            })
+            .collect();
+        let mut landmarks: Vec<LandmarkZone> = landmark_defs
+            .into_iter()
+            .filter_map(|(gene, landmark)| {
+                let z = local.iter().position(|l| l.zone.gene == gene)?;
+                let k = local[z]
+                    .zone
+                    .weights
+                    .iter()
+                    .position(|&(v, _)| v == landmark.vertex)?;
+                Some(LandmarkZone {
+                    zone: z,
+                    spheres: [
+                        sphere(&averages[0], &landmark),
+                        sphere(&averages[1], &landmark),
+                    ],
+                    features: local[z].features.iter().map(|f| f[k]).collect(),
+                    landmark,
+                })
+            })
+            .collect();
+        normalise_spheres(&mut landmarks, n);
         Ok(Model {
             topology,
             expression: lineage.mesh.expression,
@@ -221,7 +332,8 @@ impl Model {
             displacements,
             normal_deltas,
             founders,
-            zones,
+            global: rest,
+            zones: local,
             landmarks,
             welds,
             uncovered,
@@ -229,10 +341,18 @@ impl Model {
     }
 
     /// Feeds everything shared by all individuals (topology, averages, zones,
-    /// landmarks) to a hasher, for incremental builds.
+    /// landmarks, the expression's own constants) to a hasher, for
+    /// incremental builds.
     pub fn fingerprint<H: std::hash::Hasher>(&self, h: &mut H) {
         use std::hash::Hash;
         let bits = |v: &Vec3| v.to_array().map(f32::to_bits);
+        (
+            "local features in similarity frames",
+            SUPPORT_FACTOR.to_bits(),
+            SUPPORT_SHARE.to_bits(),
+        )
+            .hash(h);
+        self.global.hash(h);
         for p in &self.topology.primitives {
             (p.vertices.clone(), &p.indices, p.material).hash(h);
             for uv in p.uvs.iter().flatten() {
@@ -246,13 +366,13 @@ impl Model {
             bits(v).hash(h);
         }
         for z in &self.zones {
-            z.gene.hash(h);
-            for (v, w) in &z.weights {
+            z.zone.gene.hash(h);
+            for (v, w) in &z.zone.weights {
                 (v, w.to_bits()).hash(h);
             }
         }
         for l in &self.landmarks {
-            (l.gene, l.landmark.vertex, l.landmark.radius.to_bits()).hash(h);
+            (l.zone, l.landmark.vertex, l.landmark.radius.to_bits()).hash(h);
         }
     }
 
@@ -267,13 +387,22 @@ impl Model {
         (p, n)
     }
 
+    /// A local gene's zone (`(vertex, weight)`, after normalisation) and a
+    /// founder's local feature `ℓ_f` at each of its vertices: the founder's
+    /// zone with its surroundings' placement undone, minus its sex average.
+    pub fn local_feature(&self, gene: GeneIndex, founder: usize) -> Option<ZoneValues<'_>> {
+        let zone = self.zones.iter().find(|z| z.zone.gene == gene)?;
+        Some((&zone.zone.weights, zone.features.get(founder)?))
+    }
+
     /// The average mesh of a sex.
     pub fn average(&self, sex: Sex) -> &[Vec3] {
         &self.averages[slot(sex)]
     }
 
-    /// Expresses a child's shape genes on the average of its sex into
-    /// `positions` and `normals` (resized and overwritten).
+    /// Expresses a child's shape genes into `positions` and `normals`
+    /// (resized and overwritten): the global gene's founder(s) in the child's
+    /// sex form, then each local gene's feature in its zone.
     pub fn express(
         &self,
         sex: Sex,
@@ -283,9 +412,7 @@ impl Model {
         normals: &mut Vec<Vec3>,
     ) {
         let s = slot(sex);
-        positions.clear();
-        positions.extend_from_slice(&self.averages[s]);
-        let terms = |gene: GeneIndex| -> Vec<(usize, f32)> {
+        let mix = |gene: GeneIndex| -> Mix {
             shapes
                 .iter()
                 .find(|(g, _)| *g == gene)
@@ -301,33 +428,42 @@ impl Model {
                 })
                 .unwrap_or_default()
         };
+        let body = self.global.map(mix).unwrap_or_default();
+        let blend =
+            self.expression == ExpressionModel::Region && self.normals == NormalModel::Blend;
+
+        positions.clear();
+        positions.extend_from_slice(&self.averages[s]);
+        if blend {
+            normals.clear();
+            normals.extend_from_slice(&self.average_normals[s]);
+        }
+        for &(b, x) in &body {
+            for (p, d) in positions.iter_mut().zip(&self.displacements[b]) {
+                *p += *d * x;
+            }
+            if blend {
+                for (n, d) in normals.iter_mut().zip(&self.normal_deltas[b]) {
+                    *n += *d * x;
+                }
+            }
+        }
         match self.expression {
             ExpressionModel::Region => {
-                let blend = self.normals == NormalModel::Blend;
-                if blend {
-                    normals.clear();
-                    normals.extend_from_slice(&self.average_normals[s]);
-                }
-                // Plain slices: their pointers and lengths stay in registers.
-                let (p, nm) = (&mut positions[..], &mut normals[..]);
                 for zone in &self.zones {
-                    for (founder, x) in terms(zone.gene) {
-                        let d = &self.displacements[founder][..];
-                        if blend {
-                            // Positions and normals in one pass over the zone
-                            // (each vertex's sums keep their order).
-                            let dn = &self.normal_deltas[founder][..];
-                            for &(v, w) in &zone.weights {
-                                let (v, k) = (v as usize, w * x);
-                                p[v] += d[v] * k;
-                                nm[v] += dn[v] * k;
-                            }
-                        } else {
-                            for &(v, w) in &zone.weights {
-                                p[v as usize] += d[v as usize] * (w * x);
-                            }
-                        }
+                    let alleles = mix(zone.zone.gene);
+                    if alleles == body {
+                        // The body founder's own feature is already there.
+                        continue;
                     }
+                    self.place_feature(
+                        zone,
+                        &zone.features,
+                        &alleles,
+                        &body,
+                        positions,
+                        blend.then_some(&mut normals[..]),
+                    );
                 }
                 if blend {
                     for n in normals.iter_mut() {
@@ -339,11 +475,14 @@ impl Model {
             }
             ExpressionModel::Landmark => {
                 for lz in &self.landmarks {
-                    let at = lz.landmark.vertex as usize;
-                    let shift: Vec3 = terms(lz.gene)
-                        .iter()
-                        .map(|&(f, x)| self.displacements[f][at] * x)
-                        .sum();
+                    let zone = &self.zones[lz.zone];
+                    let alleles = mix(zone.zone.gene);
+                    if alleles == body {
+                        continue;
+                    }
+                    let features = &lz.features;
+                    let target: Vec3 = alleles.iter().map(|&(f, y)| features[f] * y).sum();
+                    let shift = relative_to_body(zone, &body, |b| features[b], target, false);
                     for &(v, falloff) in &lz.spheres[s] {
                         positions[v as usize] += shift * falloff;
                     }
@@ -352,6 +491,121 @@ impl Model {
                 recompute(&self.topology, positions, &self.welds, normals);
             }
         }
+    }
+
+    /// Swaps the body's feature in one zone for the mix of `alleles`.
+    fn place_feature(
+        &self,
+        zone: &LocalZone,
+        features: &[Vec<Vec3>],
+        alleles: &Mix,
+        body: &Mix,
+        positions: &mut [Vec3],
+        mut normals: Option<&mut [Vec3]>,
+    ) {
+        for (k, &(v, w)) in zone.zone.weights.iter().enumerate() {
+            let v = v as usize;
+            let target: Vec3 = alleles.iter().map(|&(f, y)| features[f][k] * y).sum();
+            positions[v] += relative_to_body(zone, body, |b| features[b][k], target, false) * w;
+            if let Some(normals) = normals.as_deref_mut() {
+                let target: Vec3 = alleles
+                    .iter()
+                    .map(|&(f, y)| zone.normal_features[f][k] * y)
+                    .sum();
+                normals[v] +=
+                    relative_to_body(zone, body, |b| zone.normal_features[b][k], target, true) * w;
+            }
+        }
+    }
+}
+
+/// `Σ_body x · F_body (target − own(body))`, or `target` without a body
+/// gene: a local feature placed in the body founder's frame (its rotation
+/// only, for normals).
+fn relative_to_body(
+    zone: &LocalZone,
+    body: &Mix,
+    own: impl Fn(usize) -> Vec3,
+    target: Vec3,
+    rotation_only: bool,
+) -> Vec3 {
+    if body.is_empty() {
+        return target;
+    }
+    body.iter()
+        .map(|&(b, x)| {
+            let p = zone.placements[b];
+            let frame = if rotation_only { p.rotation } else { p.linear };
+            frame * (target - own(b)) * x
+        })
+        .sum()
+}
+
+/// Where landmark spheres overlap so that their falloffs sum above 1, scales
+/// them to sum to 1, as region zones are: a point two landmarks share (the
+/// nasion of `face_height` and `nose_height`) moves once, not twice.
+fn normalise_spheres(landmarks: &mut [LandmarkZone], vertex_count: usize) {
+    for s in 0..2 {
+        let mut total = vec![0f32; vertex_count];
+        for l in landmarks.iter() {
+            for &(v, w) in &l.spheres[s] {
+                total[v as usize] += w;
+            }
+        }
+        for l in landmarks.iter_mut() {
+            for (v, w) in &mut l.spheres[s] {
+                let t = total[*v as usize];
+                if t > 1.0 {
+                    *w /= t;
+                }
+            }
+        }
+    }
+}
+
+fn placement(frame: &Similarity) -> Placement {
+    Placement {
+        linear: frame.linear(),
+        rotation: frame.rotation.as_mat3(),
+    }
+}
+
+/// The weighted surroundings of a zone (see [`SUPPORT_FACTOR`]), with the
+/// linear falloff `(S − d) / S`.
+fn support(reference: &[Vec3], zone: &Zone, diagonal: f32) -> Vec<(u32, f32)> {
+    let total: f32 = zone.weights.iter().map(|&(_, w)| w).sum();
+    if total <= 0.0 {
+        return Vec::new();
+    }
+    let centre = zone
+        .weights
+        .iter()
+        .map(|&(v, w)| reference[v as usize] * w)
+        .sum::<Vec3>()
+        / total;
+    let extent = zone
+        .weights
+        .iter()
+        .map(|&(v, _)| reference[v as usize].distance(centre))
+        .fold(0f32, f32::max);
+    let radius = (SUPPORT_FACTOR * extent).max(SUPPORT_SHARE * diagonal);
+    reference
+        .iter()
+        .enumerate()
+        .filter_map(|(v, p)| {
+            let d = p.distance(centre);
+            (d < radius).then(|| (v as u32, (radius - d) / radius))
+        })
+        .collect()
+}
+
+fn bounding_diagonal(mesh: &[Vec3]) -> f32 {
+    let lo = mesh.iter().fold(Vec3::INFINITY, |a, b| a.min(*b));
+    let hi = mesh.iter().fold(Vec3::NEG_INFINITY, |a, b| a.max(*b));
+    if mesh.is_empty() {
+        0.0
+    } else {
+        (hi - lo).length()
     }
 }
 

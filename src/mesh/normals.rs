@@ -37,6 +37,11 @@ impl Welds {
         Welds { representative }
     }
 
+    /// The representative of vertex `v`'s group of coincident copies.
+    pub fn representative(&self, v: usize) -> u32 {
+        self.representative[v]
+    }
+
     /// Number of vertices.
     pub fn len(&self) -> usize {
         self.representative.len()

@@ -8,5 +8,6 @@ mod mesh;
 mod perf;
 mod run;
 mod support;
+mod surface;
 mod tree;
 mod watch;

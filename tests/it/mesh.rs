@@ -296,6 +296,30 @@ fn child(s: &Synthetic, id: &str) -> (Sex, Vec<Vec3>, Vec<Vec3>) {
 
 const R: f32 = 2.6;
 
+/// Moves a mesh rigidly and scales it.
+fn moved(mesh: &MeshFile, turn: f32, scale: f32, shift: Vec3) -> MeshFile {
+    let rotation = glam::Quat::from_rotation_z(turn.to_radians());
+    let mut m = mesh.clone();
+    for p in &mut m.positions {
+        *p = rotation * (*p * scale) + shift;
+    }
+    m
+}
+
+/// The synthetic lineage with founder `m1` moved rigidly and scaled.
+fn synthetic_with_moved_father(s: &Synthetic, turn: f32, scale: f32, shift: Vec3) -> Model {
+    let mut founders = s.founders.clone();
+    founders[0] = moved(&founders[0], turn, scale, shift);
+    let sexes = [Sex::Male, Sex::Male, Sex::Female, Sex::Female];
+    let inputs = ModelInputs {
+        founders: &founders,
+        sexes: &sexes,
+        female_average: None,
+        male_average: None,
+    };
+    Model::build(&s.lineage, &inputs).unwrap_or_else(|p| panic!("model: {p:?}"))
+}
+
 #[test]
 fn a_daughters_allele_from_her_father_is_expressed_on_the_female_average() {
     let s = synthetic(&format!(
@@ -303,36 +327,46 @@ fn a_daughters_allele_from_her_father_is_expressed_on_the_female_average() {
     ));
     let (sex, got, normals) = child(&s, "daughter");
     assert_eq!(sex, Sex::Female);
-    let (fa, ma, m1) = (&s.female_average, &s.male_average, &s.founders[0].positions);
-    // Region zones sit on the mean of the two sex averages.
-    let reference: Vec<Vec3> = fa.iter().zip(ma).map(|(a, b)| (*a + *b) * 0.5).collect();
-    let (mut inside, mut outside) = (0, 0);
+    let nose = s.lineage.genome.gene("nose").expect("nose gene");
+    let (zone, feature) = s.model.local_feature(nose, 0).expect("m1's nose feature");
+    let fa = &s.female_average;
+    // With no `rest` gene there is no global part: the daughter is the female
+    // average plus, in the zone, her father's local feature (his nose measured
+    // against the male average, in the frame of its surroundings).
+    let mut expected = fa.clone();
+    for (&(v, w), d) in zone.iter().zip(feature) {
+        expected[v as usize] += *d * w;
+    }
     for v in 0..got.len() {
-        let d = reference[v].distance(reference[0]);
-        let w = ((R - d) / R).max(0.0);
-        let expected = fa[v] + (m1[v] - ma[v]) * w;
-        let err = got[v].distance(expected);
+        let err = got[v].distance(expected[v]);
         assert!(
             err < 1e-5,
-            "vertex {v} (zone weight {w:.4}): got {:?}, expected female average + weight x (father - male average) = {expected:?} (error {err:e}); \
-             on the male average it would be {:?}, the father's own vertex is {:?}",
+            "vertex {v}: got {:?}, expected female average + weight x father's feature = {:?} (error {err:e})",
             got[v],
-            ma[v] + (m1[v] - ma[v]) * w,
-            m1[v]
+            expected[v]
         );
-        if w > 0.0 {
-            inside += 1;
-        } else {
-            outside += 1;
-            assert_eq!(
-                got[v], fa[v],
-                "vertex {v} outside every zone must be the female average"
-            );
-        }
+    }
+    let inside = zone.len();
+    assert!(
+        inside >= 3 && got.len() - inside >= 3,
+        "fixture: {inside} vertices in the zone of {}",
+        got.len()
+    );
+    // The feature is his: close to his displacement from the male average
+    // (the founders are not moved against each other here, so the frame is
+    // nearly the identity), and far from nothing.
+    let ma = &s.male_average;
+    let m1 = &s.founders[0].positions;
+    for (&(v, _), d) in zone.iter().zip(feature) {
+        let raw = m1[v as usize] - ma[v as usize];
+        assert!(
+            d.distance(raw) < 0.05,
+            "vertex {v}: feature {d:?} far from father - male average {raw:?}"
+        );
     }
     assert!(
-        inside >= 3 && outside >= 3,
-        "fixture: {inside} vertices in the zone, {outside} outside"
+        feature.iter().any(|d| d.length() > 0.05),
+        "fixture: the father's feature is too small to test"
     );
     for (v, n) in normals.iter().enumerate() {
         assert!(
@@ -343,27 +377,56 @@ fn a_daughters_allele_from_her_father_is_expressed_on_the_female_average() {
     }
 }
 
+/// A local feature follows the surface it sits on: moving, turning and
+/// scaling the father's whole mesh changes nothing of his daughter.
+#[test]
+fn a_local_feature_does_not_carry_where_its_founder_stands() {
+    let s = synthetic(&format!(
+        "[mesh]\nexpression = \"region\"\n\n[region.nose]\nlandmarks = [{{ vertex = 0 }}]\nradius = {R}\n"
+    ));
+    let nose = s.lineage.genome.gene("nose").expect("nose gene");
+    let (_, before) = s.model.local_feature(nose, 0).expect("feature");
+    let moved = synthetic_with_moved_father(&s, 7.0, 1.06, Vec3::new(0.8, -1.5, 0.3));
+    let (_, after) = moved.local_feature(nose, 0).expect("feature");
+    let worst = before
+        .iter()
+        .zip(after)
+        .map(|(a, b)| a.distance(*b))
+        .fold(0f32, f32::max);
+    // The averages move with him (he is one of two males), so the feature
+    // changes by how much the male average changed shape, not by the move:
+    // compare with what the move itself would have added.
+    let raw_move = 0.8f32.hypot(1.5);
+    assert!(
+        worst < 0.1 * raw_move,
+        "the father's nose feature changed by {worst} when he moved by {raw_move}"
+    );
+}
+
 #[test]
 fn landmark_mode_moves_exactly_the_vertices_in_the_sphere_by_the_linear_falloff() {
     let s = synthetic(&format!(
         "[mesh]\nexpression = \"landmark\"\n\n[region.nose]\nlandmarks = [{{ vertex = 0 }}]\nradius = {R}\n"
     ));
+    let nose = s.lineage.genome.gene("nose").expect("nose gene");
     let mut moved_sets = Vec::new();
     // The daughter expresses her father m1's allele; the son his mother f2's.
-    for (id, sex, average, allele_founder, allele_average) in [
-        (
-            "daughter",
-            Sex::Female,
-            &s.female_average,
-            0usize,
-            &s.male_average,
-        ),
-        ("son", Sex::Male, &s.male_average, 3usize, &s.female_average),
+    for (id, sex, average, allele_founder) in [
+        ("daughter", Sex::Female, &s.female_average, 0usize),
+        ("son", Sex::Male, &s.male_average, 3usize),
     ] {
         let (got_sex, got, _) = child(&s, id);
         assert_eq!(got_sex, sex);
-        // v: the allele's landmark displacement, relative to its carrier's sex average.
-        let shift = s.founders[allele_founder].positions[0] - allele_average[0];
+        // v: the allele's local displacement at the landmark (vertex 0).
+        let (zone, feature) = s
+            .model
+            .local_feature(nose, allele_founder)
+            .expect("feature");
+        let k = zone
+            .iter()
+            .position(|&(v, _)| v == 0)
+            .expect("landmark in zone");
+        let shift = feature[k];
         assert!(shift.length() > 0.05, "fixture: the landmark hardly moves");
         let mut moved = Vec::new();
         for v in 0..got.len() {
