@@ -212,12 +212,13 @@ mod tests {
         let moved: Vec<Vec3> = flat.iter().map(|p| *p + Vec3::X).collect();
         let weights: Vec<(u32, f32)> = (0..flat.len() as u32).map(|v| (v, 1.0)).collect();
         let s = fit(&flat, &moved, &weights);
+        // The points are f32: the shift rounds them by ~1e-7.
         assert!(
-            s.rotation.abs_diff_eq(DMat3::IDENTITY, 1e-9),
+            s.rotation.abs_diff_eq(DMat3::IDENTITY, 1e-6),
             "{:?}",
             s.rotation
         );
-        assert!((s.scale - 1.0).abs() < 1e-9);
+        assert!((s.scale - 1.0).abs() < 1e-6);
         let one = fit(&flat, &moved, &[(3, 1.0)]);
         assert_eq!(one.rotation, DMat3::IDENTITY);
         assert!((one.translation - DVec3::X).length() < 1e-6);
