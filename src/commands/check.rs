@@ -49,6 +49,9 @@ pub fn check_with(path: &Path, load: &config::LoadOptions, out: &mut dyn Write) 
             100.0 * model.uncovered,
             if model.uncovered > 0.001 { " (add a `rest = true` region to inherit it)" } else { "" },
         ));
+        for w in &model.warnings {
+            text.push_str(&format!("warning: {w}\n"));
+        }
     }
     out.write_all(text.as_bytes())
         .map_err(|e| Error::io("write", Path::new("<stdout>"), e))

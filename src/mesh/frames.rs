@@ -36,6 +36,11 @@ impl Similarity {
         (self.rotation * self.scale).as_mat3()
     }
 
+    /// The transform applied to `p`.
+    pub fn apply(&self, p: Vec3) -> Vec3 {
+        (self.rotation * p.as_dvec3() * self.scale + self.translation).as_vec3()
+    }
+
     /// The inverse transform applied to `p`.
     pub fn unapply(&self, p: Vec3) -> Vec3 {
         (self.rotation.transpose() * (p.as_dvec3() - self.translation) / self.scale).as_vec3()

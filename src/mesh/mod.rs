@@ -1,6 +1,7 @@
 //! The mesh side: founder GLBs in, expressed individuals out.
 //!
 //! - [`glb`]: reading and writing GLB files;
+//! - [`diagnostics`]: warnings about zones and founders that would break the surface;
 //! - [`frames`]: similarity frames (where a part of a mesh sits);
 //! - [`topology`]: the shared-topology check across founders;
 //! - [`regions`]: influence zones of the shape genes (landmarks, weight maps);
@@ -12,6 +13,7 @@
 //! Every founder shares one [`Topology`]; a mesh is then just its positions
 //! and normals, concatenated over primitives.
 
+pub mod diagnostics;
 pub mod frames;
 pub mod glb;
 pub mod model;

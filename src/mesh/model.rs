@@ -37,6 +37,7 @@
 
 use glam::{Mat3, Vec3};
 
+use super::diagnostics;
 use super::frames::{self, Similarity};
 use super::normals::{Welds, recompute, unit_or};
 use super::regions::{
@@ -114,6 +115,8 @@ pub struct Model {
     welds: Welds,
     /// Share of the founders' variation that no gene covers (0..=1).
     pub uncovered: f64,
+    /// What may break the surface, for `kindred check` ([`diagnostics`]).
+    pub warnings: Vec<Problem>,
 }
 
 /// Inputs of [`Model::build`]: founder meshes by founder index, their sexes,
@@ -231,6 +234,7 @@ impl Model {
         let mut problems = Vec::new();
         let mut zones = Vec::new();
         let mut landmark_defs = Vec::new();
+        let mut warnings = Vec::new();
         let mut rest = None;
         for region in &lineage.mesh.regions {
             let field = format!("region.{}", lineage.genome.genes[region.gene].name);
@@ -246,9 +250,16 @@ impl Model {
                 RegionSource::Landmarks(defs) => {
                     let mut resolved = Vec::new();
                     for (i, def) in defs.iter().enumerate() {
-                        match resolve_landmark(def, &reference, &format!("{field}.landmarks[{i}]"))
-                        {
-                            Ok(l) => resolved.push(l),
+                        let field = format!("{field}.landmarks[{i}]");
+                        match resolve_landmark(def, &reference, &field) {
+                            Ok(l) => {
+                                let count = sphere(&reference, &l).len();
+                                warnings.extend(diagnostics::landmark(
+                                    def, &l, count, &reference, &field,
+                                ));
+                                landmark_defs.push((region.gene, l.clone(), def, field));
+                                resolved.push(l);
+                            }
                             Err(p) => problems.push(p),
                         }
                     }
@@ -256,7 +267,6 @@ impl Model {
                         gene: region.gene,
                         weights: landmark_zone(&reference, &resolved),
                     });
-                    landmark_defs.extend(resolved.into_iter().map(|l| (region.gene, l)));
                 }
             }
         }
@@ -267,17 +277,27 @@ impl Model {
         let uncovered = uncovered_variation(&founders, &mean, &left);
 
         let diagonal = bounding_diagonal(&reference);
+        let mut worst = vec![diagnostics::Placement::default(); founders.len()];
         let local: Vec<LocalZone> = zones
             .into_iter()
             .filter(|z| Some(z.gene) != rest)
             .map(|zone| {
-                let support = support(&reference, &zone, diagonal);
+                let (support, centre, extent) = support(&reference, &zone, diagonal);
                 let mut placements = Vec::new();
                 let mut features = Vec::new();
                 let mut normal_features = Vec::new();
                 for (f, (p, q)) in founders.iter().enumerate() {
                     let s = slot(inputs.sexes[f]);
                     let frame = frames::fit(&averages[s], p, &support);
+                    let offset = frame.apply(centre).distance(centre);
+                    let w = &mut worst[f];
+                    if offset * w.radius.max(f32::MIN_POSITIVE) > w.offset * extent {
+                        *w = diagnostics::Placement {
+                            offset,
+                            radius: extent,
+                            gene: zone.gene,
+                        };
+                    }
                     let placement = placement(&frame);
                     let inverse = placement.rotation.transpose();
                     features.push(
@@ -304,25 +324,36 @@ impl Model {
             .collect();
         let mut landmarks: Vec<LandmarkZone> = landmark_defs
             .into_iter()
-            .filter_map(|(gene, landmark)| {
+            .filter_map(|(gene, landmark, def, field)| {
                 let z = local.iter().position(|l| l.zone.gene == gene)?;
                 let k = local[z]
                     .zone
                     .weights
                     .iter()
                     .position(|&(v, _)| v == landmark.vertex)?;
+                let features: Vec<Vec3> = local[z].features.iter().map(|f| f[k]).collect();
+                if lineage.mesh.expression == ExpressionModel::Landmark {
+                    warnings.extend(diagnostics::landmark_shift(
+                        lineage,
+                        def,
+                        landmark.radius,
+                        &features,
+                        &field,
+                    ));
+                }
                 Some(LandmarkZone {
                     zone: z,
                     spheres: [
                         sphere(&averages[0], &landmark),
                         sphere(&averages[1], &landmark),
                     ],
-                    features: local[z].features.iter().map(|f| f[k]).collect(),
+                    features,
                     landmark,
                 })
             })
             .collect();
         normalise_spheres(&mut landmarks, n);
+        warnings.extend(diagnostics::placements(lineage, &worst, rest.is_some()));
         Ok(Model {
             topology,
             expression: lineage.mesh.expression,
@@ -337,6 +368,7 @@ impl Model {
             landmarks,
             welds,
             uncovered,
+            warnings,
         })
     }
 
@@ -572,10 +604,11 @@ fn placement(frame: &Similarity) -> Placement {
 
 /// The weighted surroundings of a zone (see [`SUPPORT_FACTOR`]), with the
 /// linear falloff `(S − d) / S`.
-fn support(reference: &[Vec3], zone: &Zone, diagonal: f32) -> Vec<(u32, f32)> {
+/// Also returns the zone's weighted centre and its extent about it.
+fn support(reference: &[Vec3], zone: &Zone, diagonal: f32) -> (Vec<(u32, f32)>, Vec3, f32) {
     let total: f32 = zone.weights.iter().map(|&(_, w)| w).sum();
     if total <= 0.0 {
-        return Vec::new();
+        return (Vec::new(), Vec3::ZERO, 0.0);
     }
     let centre = zone
         .weights
@@ -589,14 +622,15 @@ fn support(reference: &[Vec3], zone: &Zone, diagonal: f32) -> Vec<(u32, f32)> {
         .map(|&(v, _)| reference[v as usize].distance(centre))
         .fold(0f32, f32::max);
     let radius = (SUPPORT_FACTOR * extent).max(SUPPORT_SHARE * diagonal);
-    reference
+    let weights = reference
         .iter()
         .enumerate()
         .filter_map(|(v, p)| {
             let d = p.distance(centre);
             (d < radius).then(|| (v as u32, (radius - d) / radius))
         })
-        .collect()
+        .collect();
+    (weights, centre, extent)
 }
 
 fn bounding_diagonal(mesh: &[Vec3]) -> f32 {

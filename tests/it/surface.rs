@@ -236,3 +236,108 @@ fn every_child_of_the_stress_lineage_is_seamless_in_region_mode() {
 fn every_child_of_the_stress_lineage_is_seamless_in_landmark_mode() {
     stress("landmark");
 }
+
+// ------------------------------------------- what `kindred check` warns about
+
+fn warnings(l: &Lineage) -> Vec<String> {
+    let a = assets(l);
+    let m = model(l, &a).unwrap_or_else(|e| panic!("model builds: {e}"));
+    m.warnings.iter().map(ToString::to_string).collect()
+}
+
+/// case1 with its zones replaced by `regions` (inline `[region.*]` tables).
+fn case1_with_regions(regions: &str) -> Lineage {
+    let text = read("examples/case1.toml");
+    let without = text.replacen("regions = \"makehuman/regions.toml\"\n", "", 1);
+    assert_ne!(
+        without, text,
+        "case1 no longer names makehuman/regions.toml"
+    );
+    lineage_str(
+        "examples/case1.toml",
+        &format!("{without}\n{regions}\n[region.body_shape]\nrest = true\n"),
+    )
+}
+
+#[test]
+fn check_warns_about_a_radius_in_the_wrong_unit() {
+    // 1.5 mm where 1.5 cm was meant (a radius written for other units).
+    let l = case1_with_regions(
+        "[region.nose_width]\nlandmarks = [{ vertex = 12662 }]\nradius = 0.0015\n",
+    );
+    let w = warnings(&l);
+    assert!(
+        w.iter()
+            .any(|w| w.contains("region.nose_width.landmarks[0]") && w.contains("holds only")),
+        "{w:#?}"
+    );
+    let fine = case1_with_regions(
+        "[region.nose_width]\nlandmarks = [{ vertex = 12662 }]\nradius = 0.015\n",
+    );
+    assert!(
+        !warnings(&fine).iter().any(|w| w.contains("holds only")),
+        "a 1.5 cm sphere on the nose is fine"
+    );
+}
+
+#[test]
+fn check_says_where_a_far_landmark_position_snapped() {
+    let l = case1_with_regions(
+        "[region.nose_protrusion]\nlandmarks = [{ vertex = 5512 }]\nradius = 0.022\n",
+    );
+    let a = assets(&l);
+    let m = model(&l, &a).expect("model");
+    let tip = (m.average(kindred::genetics::Sex::Female)[5512]
+        + m.average(kindred::genetics::Sex::Male)[5512])
+        * 0.5;
+    let near = tip + Vec3::new(0.0, 0.0, 0.002);
+    let far = tip + Vec3::new(0.0, 0.0, 0.03);
+    let region = |p: Vec3| {
+        format!(
+            "[region.nose_protrusion]\nlandmarks = [{{ position = [{}, {}, {}] }}]\nradius = 0.022\n",
+            p.x, p.y, p.z
+        )
+    };
+    let w = warnings(&case1_with_regions(&region(far)));
+    assert!(
+        w.iter()
+            .any(|w| w.contains("region.nose_protrusion.landmarks[0]")
+                && w.contains("snaps to vertex")
+                && w.contains("glTF: Y up, metres")),
+        "{w:#?}"
+    );
+    let w = warnings(&case1_with_regions(&region(near)));
+    assert!(!w.iter().any(|w| w.contains("snaps to vertex")), "{w:#?}");
+}
+
+#[test]
+fn check_says_what_kindred_does_with_founders_placed_apart() {
+    let w = warnings(&example("examples/case1.toml", "region"));
+    // The Asian founders stand about 10 cm lower than the average at the face.
+    let haruto = w
+        .iter()
+        .find(|w| w.contains("founder \"haruto\".mesh"))
+        .unwrap_or_else(|| panic!("{w:#?}"));
+    assert!(
+        haruto.contains("more than the zone's radius") && haruto.contains("`rest` gene"),
+        "{haruto}"
+    );
+}
+
+#[test]
+fn check_warns_when_landmark_features_would_fold_the_surface() {
+    let w = warnings(&example("examples/case2.toml", "landmark"));
+    assert!(
+        w.iter()
+            .any(|w| w.contains("region.chin_width.landmarks[0]")
+                && w.contains("\"wade\"")
+                && w.contains("fold")),
+        "{w:#?}"
+    );
+    assert!(
+        !warnings(&example("examples/case2.toml", "region"))
+            .iter()
+            .any(|w| w.contains("fold")),
+        "region mode does not fold"
+    );
+}
