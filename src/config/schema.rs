@@ -105,10 +105,12 @@ pub enum Expression {
 #[derive(Clone, Copy, Debug, Deserialize, PartialEq, Eq, Default)]
 #[serde(rename_all = "lowercase")]
 pub enum Normals {
-    /// Blend the founders' normals with the same weights as positions.
-    #[default]
+    /// Blend the founders' normals with the same weights as positions:
+    /// faster, but wrong where a large feature is swapped for another.
     Blend,
-    /// Recompute area-weighted normals, welded across UV seams.
+    /// Recompute area-weighted normals, welded across UV seams (default:
+    /// they always match the surface).
+    #[default]
     Recompute,
 }
 

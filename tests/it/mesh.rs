@@ -717,14 +717,8 @@ fn check_normals(l: &Lineage, m: &Model, require_welded: bool) -> (usize, f32) {
 
 #[test]
 fn recomputed_normals_are_unit_and_welded_across_uv_seams() {
-    let text = read("examples/case2.toml");
-    let replaced = text.replacen(
-        "expression = \"region\"\n",
-        "expression = \"region\"\nnormals = \"recompute\"\n",
-        1,
-    );
-    assert_ne!(replaced, text);
-    let l = lineage_str("examples/case2.toml", &replaced);
+    // The default.
+    let l = lineage("examples/case2.toml");
     let m = real_model(&l);
     let (groups, worst) = check_normals(&l, &m, true);
     eprintln!("recompute: {groups} seam groups, worst normal difference {worst:e}");
@@ -732,7 +726,14 @@ fn recomputed_normals_are_unit_and_welded_across_uv_seams() {
 
 #[test]
 fn blended_normals_are_unit_length() {
-    let l = lineage("examples/case2.toml");
+    let text = read("examples/case2.toml");
+    let replaced = text.replacen(
+        "expression = \"region\"\n",
+        "expression = \"region\"\nnormals = \"blend\"\n",
+        1,
+    );
+    assert_ne!(replaced, text);
+    let l = lineage_str("examples/case2.toml", &replaced);
     let m = real_model(&l);
     let (groups, worst) = check_normals(&l, &m, false);
     eprintln!("blend: {groups} seam groups, worst normal difference across a seam {worst:e}");
