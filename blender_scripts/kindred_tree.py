@@ -67,7 +67,38 @@ def parse_args(args):
     p.add_argument("--resolution", type=int, nargs=2, metavar=("W", "H"), default=[1920, 1080],
                    help="render resolution in pixels (default: 1920 1080)")
     p.add_argument("--samples", type=int, default=16, help="samples for eevee/cycles (default: 16)")
+    g = p.add_argument_group("portraits (head close-ups, front and three-quarter view)")
+    g.add_argument("--portraits", metavar="OUT.png",
+                   help="render every individual's head, front and three-quarter, laid out as the tree")
+    g.add_argument("--contact-sheet", metavar="OUT.png",
+                   help="render one couple and their children, front and three-quarter")
+    g.add_argument("--couple", metavar="FATHER,MOTHER",
+                   help="the couple of --contact-sheet (default: the couple of the last generation "
+                        "with the most children)")
+    g.add_argument("--tile", type=int, default=256, metavar="PX",
+                   help="size of one head tile in pixels (default: 256)")
+    g.add_argument("--three-quarter", type=float, default=40.0, metavar="DEG",
+                   help="turn of the three-quarter view, degrees (default: 40; negative: other side)")
+    g.add_argument("--lens", type=float, default=85.0, metavar="MM",
+                   help="portrait focal length in mm on a 36 mm sensor (default: 85; 0: orthographic)")
+    g.add_argument("--head-fraction", type=float, default=0.13, metavar="F",
+                   help="the head is the top F of each mesh's height (default: 0.13)")
     ns = p.parse_args(args)
+    if ns.couple is not None and not ns.contact_sheet:
+        p.error("--couple needs --contact-sheet")
+    if ns.couple is not None:
+        parts = [x.strip() for x in ns.couple.split(",")]
+        if len(parts) != 2 or not all(parts):
+            p.error("--couple expects FATHER,MOTHER (two ids separated by a comma)")
+        ns.couple = parts
+    if not 32 <= ns.tile <= 2048:
+        p.error("--tile must be between 32 and 2048")
+    if not -89.0 <= ns.three_quarter <= 89.0:
+        p.error("--three-quarter must be between -89 and 89 degrees")
+    if ns.lens != 0 and not 10.0 <= ns.lens <= 1000.0:
+        p.error("--lens must be 0 (orthographic) or between 10 and 1000 mm")
+    if not 0.02 <= ns.head_fraction <= 0.5:
+        p.error("--head-fraction must be between 0.02 and 0.5")
     if ns.spacing is not None and not ns.spacing > 0:
         p.error("--spacing must be > 0")
     if ns.row_spacing is not None and not ns.row_spacing > 0:
@@ -587,11 +618,560 @@ def set_engine(bpy, scene, engine, samples):
             pass
 
 
+# --------------------------------------------------------------------------
+# Portraits: head close-ups composed into one PNG
+#
+# Each head is rendered alone into a square tile (front, then three-quarter)
+# in a scene of its own, so the tree scene is left as it was; the tiles are
+# pasted with numpy onto a canvas laid out like the tree, connectors are drawn
+# there, and the labels come from one render of text objects. Sheet geometry
+# (pixels, T = --tile), also in docs/blender.md:
+#   gap between a person's two tiles G = T // 16; cell width CW = 2T + G;
+#   label strip LH = T // 4 under the tiles; cell height CH = T + LH;
+#   one layout unit along a row PX = CW + T // 2; one row PY = CH + T // 2;
+#   margin M = T // 4 all round; title strip TH = T // 4 at the top;
+#   a cell's top-left corner = (M + rnd((x - xmin) PX), M + TH + rnd((y - ymin) PY));
+#   W = 2M + rnd((xmax - xmin) PX) + CW;  H = 2M + TH + rnd((ymax - ymin) PY) + CH.
+
+VIEWS = ("front", "three_quarter")
+SHEET_BG = (0.955, 0.952, 0.940)
+TILE_BG = (0.80, 0.81, 0.82)
+INK = (0.10, 0.10, 0.12)  # sRGB
+NOTE = (0.45, 0.45, 0.47)
+
+
+def rnd(v):
+    return int(math.floor(v + 0.5))
+
+
+def sheet_geometry(tile):
+    T = tile
+    g = {"T": T, "G": T // 16, "LH": T // 4, "M": T // 4, "TH": T // 4}
+    g["CW"] = 2 * T + g["G"]
+    g["CH"] = T + g["LH"]
+    g["PX"] = g["CW"] + T // 2
+    g["PY"] = g["CH"] + T // 2
+    return g
+
+
+def sheet_cells(layout, tile):
+    """layout: {id: (x, y)} -> (width, height, {id: (left, top)}) in pixels."""
+    g = sheet_geometry(tile)
+    xs = [p[0] for p in layout.values()]
+    ys = [p[1] for p in layout.values()]
+    xmin, ymin = min(xs), min(ys)
+    cells = {iid: (g["M"] + rnd((x - xmin) * g["PX"]), g["M"] + g["TH"] + rnd((y - ymin) * g["PY"]))
+             for iid, (x, y) in layout.items()}
+    w = 2 * g["M"] + rnd((max(xs) - xmin) * g["PX"]) + g["CW"]
+    h = 2 * g["M"] + g["TH"] + rnd((max(ys) - ymin) * g["PY"]) + g["CH"]
+    return w, h, cells, g
+
+
+def mesh_world_vertices(objs):
+    import numpy as np
+    parts = []
+    for o in objs:
+        if o.type != "MESH" or len(o.data.vertices) == 0:
+            continue
+        n = len(o.data.vertices)
+        co = np.empty(n * 3, dtype=np.float32)
+        o.data.vertices.foreach_get("co", co)
+        mw = np.array([list(row) for row in o.matrix_world], dtype=np.float64)
+        parts.append(co.reshape(n, 3).astype(np.float64) @ mw[:3, :3].T + mw[:3, 3])
+    if not parts:
+        return None
+    return np.concatenate(parts)
+
+
+def head_vertices(objs, fraction):
+    """World vertices of the top `fraction` of the meshes' height (Blender Z up)."""
+    v = mesh_world_vertices(objs)
+    if v is None:
+        return None
+    z0, z1 = v[:, 2].min(), v[:, 2].max()
+    return v[v[:, 2] >= z1 - fraction * (z1 - z0)]
+
+
+def view_basis(angle_deg):
+    """(right, up, forward) of a camera turned angle_deg about Z from the front
+    view (front: the camera at -Y looking along +Y, at the glTF face)."""
+    import numpy as np
+    t = math.radians(angle_deg)
+    fwd = np.array([-math.sin(t), math.cos(t), 0.0])
+    right = np.array([math.cos(t), math.sin(t), 0.0])
+    up = np.array([0.0, 0.0, 1.0])
+    return right, up, fwd
+
+
+FILL_W = 0.80  # the head's width covers at most this share of the tile
+FILL_H = 0.86  # its height at most this share
+HEADROOM = 0.06  # free share of the tile above the crown; the neck leaves at the bottom
+
+
+def frame_head(cam, head, angle_deg, lens):
+    """Point cam at the head vertices from angle_deg, perspective (lens mm on
+    a 36 mm sensor) or orthographic (lens 0): the head is centred across, its
+    crown HEADROOM below the top edge, and it fills FILL_W / FILL_H of the
+    square frame (whichever binds)."""
+    import numpy as np
+    from mathutils import Vector
+    right, up, fwd = view_basis(angle_deg)
+    lo, hi = head.min(axis=0), head.max(axis=0)
+    c = (lo + hi) / 2
+    rel = head - c
+    r, u, f = rel @ right, rel @ up, rel @ fwd
+    size = float((hi - lo).max()) or 1.0
+    cd = cam.data
+    cd.sensor_fit = "HORIZONTAL"
+    cd.sensor_width = 36.0
+
+    def need(u0, u1, v0, v1):  # frame side needed, in the units of the extents
+        return max((u1 - u0) / FILL_W, (v1 - v0) / FILL_H)
+
+    if lens <= 0:
+        cd.type = "ORTHO"
+        side = need(r.min(), r.max(), u.min(), u.max())
+        cd.ortho_scale = side
+        cd.shift_x = cd.shift_y = 0.0
+        rc = (r.min() + r.max()) / 2
+        uc = u.max() + HEADROOM * side - side / 2
+        dist = 4.0 * size + 1.0
+        loc = c + rc * right + uc * up - dist * fwd
+    else:
+        cd.type = "PERSP"
+        cd.lens = lens
+        side = 36.0 / lens  # frame side at unit depth
+
+        def extents(d):
+            depth = f + d
+            pu, pv = r / depth, u / depth
+            return pu.min(), pu.max(), pv.min(), pv.max()
+
+        near = float(-f.min()) + 1e-3
+        a, b = near, near + 1000.0 * size
+        for _ in range(80):  # the extents shrink as the camera backs off
+            mid = (a + b) / 2
+            if need(*extents(mid)) > side:
+                a = mid
+            else:
+                b = mid
+        dist = b
+        u0, u1, v0, v1 = extents(dist)
+        cd.shift_x = ((u0 + u1) / 2) / side
+        cd.shift_y = (v1 + HEADROOM * side - side / 2) / side
+        loc = c - dist * fwd
+    cd.clip_start = max(1e-3, 0.02 * size)
+    cd.clip_end = float(dist + 20 * size + 10)
+    cam.location = Vector([float(x) for x in loc])
+    cam.rotation_euler = (math.pi / 2, 0.0, math.radians(angle_deg))
+
+
+def light_towards(obj, direction):
+    """Rotate a light object (parented to the camera) so that it comes from
+    `direction` in camera space (x right, y up, z towards the viewer)."""
+    from mathutils import Vector
+    obj.rotation_euler = Vector(direction).normalized().to_track_quat("Z", "Y").to_euler()
+
+
+def portrait_scene(bpy, ns):
+    """A scene of its own for the head tiles: camera, key and fill light
+    (following the camera), grey world, transparent film."""
+    s = bpy.data.scenes.new("kindred portraits")
+    r = s.render
+    r.resolution_x = r.resolution_y = ns.tile
+    r.resolution_percentage = 100
+    r.film_transparent = True
+    r.dither_intensity = 0.0
+    r.image_settings.file_format = "PNG"
+    r.image_settings.color_mode = "RGBA"
+    r.image_settings.color_depth = "8"
+    try:
+        s.view_settings.view_transform = "Standard"
+    except Exception:
+        pass
+    cam = bpy.data.objects.new("Portrait Camera", bpy.data.cameras.new("Portrait Camera"))
+    s.collection.objects.link(cam)
+    s.camera = cam
+    for name, direction, energy in (("Key", (-0.55, 0.45, 1.0), 3.0), ("Fill", (0.9, 0.05, 0.55), 1.1)):
+        ld = bpy.data.lights.new("Portrait " + name, "SUN")
+        ld.energy = energy
+        try:
+            ld.angle = math.radians(12)
+        except Exception:
+            pass
+        lo = bpy.data.objects.new("Portrait " + name, ld)
+        s.collection.objects.link(lo)
+        lo.parent = cam
+        light_towards(lo, direction)
+    world = bpy.data.worlds.new("kindred portrait world")
+    world.color = (0.25, 0.25, 0.25)
+    if bpy.app.version < (5, 0, 0):
+        world.use_nodes = True
+    try:
+        if world.node_tree is not None:
+            for node in world.node_tree.nodes:
+                if node.type == "BACKGROUND":
+                    node.inputs["Color"].default_value = (0.5, 0.5, 0.5, 1.0)
+                    node.inputs["Strength"].default_value = 0.35
+    except Exception:
+        pass
+    s.world = world
+    set_engine(bpy, s, ns.engine, ns.samples)
+    sh = s.display.shading
+    sh.light = "STUDIO"
+    sh.color_type = "MATERIAL"
+    names = {l.name for l in bpy.context.preferences.studio_lights}
+    if "basic.sl" in names:  # a soft key from the upper left, with a rim: reads on dark skin too
+        sh.studio_light = "basic.sl"
+    try:
+        sh.use_world_space_lighting = False  # the lighting turns with the camera
+        sh.show_specular_highlight = True
+        sh.show_cavity = True
+        sh.cavity_type = "WORLD"
+        sh.cavity_ridge_factor = 0.5
+        sh.cavity_valley_factor = 0.8
+    except Exception:
+        pass
+    if s.render.engine == "BLENDER_WORKBENCH":
+        s.view_settings.exposure = 0.25
+    return s, cam
+
+
+def render_still(bpy, scene, path):
+    scene.render.filepath = path
+    try:
+        bpy.ops.render.render(write_still=True, scene=scene.name)
+    except Exception as e:
+        raise KindredError("%s: render failed: %s" % (path, str(e).strip()))
+    if not os.path.isfile(path):
+        raise KindredError("%s: render wrote no file" % path)
+
+
+def load_rgba(bpy, path):
+    """A PNG as a top-down HxWx4 float array (straight alpha, as stored)."""
+    import numpy as np
+    img = bpy.data.images.load(path)
+    try:
+        w, h = img.size
+        px = np.empty(w * h * 4, dtype=np.float32)
+        img.pixels.foreach_get(px)
+    finally:
+        bpy.data.images.remove(img)
+    return px.reshape(h, w, 4)[::-1]
+
+
+def write_png(path, rgb):
+    """Write an HxWx3 float array (0..1, sRGB) as an 8-bit RGB PNG."""
+    import numpy as np
+    import zlib
+    a = np.clip(np.rint(rgb * 255.0), 0, 255).astype(np.uint8)
+    h, w = a.shape[:2]
+    raw = np.concatenate([np.zeros((h, 1), np.uint8), a.reshape(h, w * 3)], axis=1).tobytes()
+
+    def chunk(t, body):
+        return struct.pack(">I", len(body)) + t + body + struct.pack(">I", zlib.crc32(t + body) & 0xFFFFFFFF)
+
+    data = (b"\x89PNG\r\n\x1a\n" + chunk(b"IHDR", struct.pack(">IIBBBBB", w, h, 8, 2, 0, 0, 0))
+            + chunk(b"IDAT", zlib.compress(raw, 6)) + chunk(b"IEND", b""))
+    tmp = path + ".part"
+    try:
+        with open(tmp, "wb") as f:
+            f.write(data)
+        os.replace(tmp, path)
+    except OSError as e:
+        raise KindredError("%s: cannot write PNG: %s" % (path, e.strerror or e))
+
+
+class Portraits:
+    """Renders head tiles on demand (each once) and composes sheets."""
+
+    def __init__(self, bpy, ns, manifest, people):
+        import tempfile
+        self.bpy, self.ns, self.m, self.people = bpy, ns, manifest, people
+        self.tmp = tempfile.mkdtemp(prefix="kindred-portraits-")
+        self.scene, self.cam = portrait_scene(bpy, ns)
+        self.tiles = {}
+        self.heads = {}
+        self.seconds = 0.0
+
+    def close(self):
+        import shutil
+        shutil.rmtree(self.tmp, ignore_errors=True)
+        try:
+            self.bpy.data.scenes.remove(self.scene)
+        except Exception:
+            pass
+
+    def tile(self, iid, view):
+        import time
+        key = (iid, view)
+        if key in self.tiles:
+            return self.tiles[key]
+        bpy = self.bpy
+        obj, created = self.people[iid]
+        objs = list(created) + ([obj] if obj not in created else [])
+        if iid not in self.heads:
+            head = head_vertices(objs, self.ns.head_fraction)
+            if head is None or len(head) < 4:
+                raise KindredError("%s: individual %r has no mesh vertices to frame"
+                                   % (obj.get("kindred_mesh", iid), iid))
+            self.heads[iid] = head
+        angle = 0.0 if view == "front" else self.ns.three_quarter
+        frame_head(self.cam, self.heads[iid], angle, self.ns.lens)
+        for o in objs:
+            self.scene.collection.objects.link(o)
+        t0 = time.time()
+        path = os.path.join(self.tmp, "%d-%s.png" % (len(self.tiles), view))
+        try:
+            render_still(bpy, self.scene, path)
+        finally:
+            for o in objs:
+                self.scene.collection.objects.unlink(o)
+        self.seconds += time.time() - t0
+        px = load_rgba(bpy, path)
+        os.remove(path)
+        self.tiles[key] = px
+        return px
+
+    def sheet(self, out, layout, couples, title):
+        """layout {id: (x, y)}; couples [(father, mother, [children])] among them."""
+        import numpy as np
+        import time
+        T = self.ns.tile
+        W, H, cells, g = sheet_cells(layout, T)
+        canvas = np.empty((H, W, 3), dtype=np.float32)
+        canvas[:] = SHEET_BG
+        ink = np.array(INK, dtype=np.float32)
+        th = max(2, T // 64)
+
+        def hline(x0, x1, y):
+            x0, x1 = sorted((int(x0), int(x1)))
+            canvas[max(0, y - th // 2):y - th // 2 + th, max(0, x0 - th // 2):x1 + th - th // 2] = ink
+
+        def vline(x, y0, y1):
+            y0, y1 = sorted((int(y0), int(y1)))
+            canvas[max(0, y0 - th // 2):y1 + th - th // 2, max(0, x - th // 2):x - th // 2 + th] = ink
+
+        # Connectors first: tiles and labels go over them.
+        for f, mo, kids in couples:
+            (fx, fy), (mx, my) = cells[f], cells[mo]
+            left, right = sorted(((fx, fy), (mx, my)))
+            y_mar = rnd((fy + my) / 2 + T / 2)
+            x0, x1 = left[0] + g["CW"], right[0]
+            if x1 <= x0:  # overlapping cells: join their centres
+                x0, x1 = left[0] + g["CW"] // 2, right[0] + g["CW"] // 2
+            if left[1] != right[1]:  # spouses in different rows: a dog-leg
+                vline(x0, left[1] + T // 2, y_mar)
+                vline(x1, right[1] + T // 2, y_mar)
+            hline(x0, x1, y_mar)
+            xm = rnd((x0 + x1) / 2)
+            for ch in kids:
+                cx, cy = cells[ch]
+                ccx = cx + g["CW"] // 2
+                bus = cy - (T // 2) // 2
+                if bus <= y_mar:
+                    bus = rnd((y_mar + cy) / 2)
+                vline(xm, y_mar, bus)
+                hline(xm, ccx, bus)
+                vline(ccx, bus, cy)
+
+        t0 = time.time()
+        for iid, (x, y) in cells.items():
+            canvas[y:y + T, x:x + g["CW"]] = SHEET_BG
+            for k, view in enumerate(VIEWS):
+                px = self.tile(iid, view)
+                tx = x + k * (T + g["G"])
+                a = px[..., 3:4]
+                canvas[y:y + T, tx:tx + T] = px[..., :3] * a + np.array(TILE_BG, np.float32) * (1 - a)
+        self.compose_labels(canvas, cells, g, title)
+        write_png(out, canvas)
+        return W, H, time.time() - t0
+
+    def compose_labels(self, canvas, cells, g, title):
+        """Id labels and the title, from text objects: the labels are rendered
+        stacked in one narrow image (cheap: a full-sheet render costs ~10x
+        more), the title in a strip of its own, then blended in."""
+        import numpy as np
+        H, W = canvas.shape[:2]
+        T, LH = g["T"], g["LH"]
+        AW = min(W, g["PX"])
+        by_id = {i["id"]: i for i in self.m["individuals"]}
+        order = list(cells)
+        texts = []
+        for k, iid in enumerate(order):
+            ind = by_id[iid]
+            note = "%s, generation %d%s" % (ind["sex"], ind["generation"],
+                                             ", founder" if ind["founder"] else "")
+            texts.append((iid, AW / 2.0, k * LH + 0.10 * LH, 0.46 * LH, INK))
+            texts.append((note, AW / 2.0, k * LH + 0.60 * LH, 0.28 * LH, NOTE))
+        atlas = self.render_texts(AW, LH * len(order), texts, "labels")
+        for k, iid in enumerate(order):
+            x, y = cells[iid]
+            x0 = x + g["CW"] // 2 - AW // 2
+            blend_over(canvas, atlas[k * LH:(k + 1) * LH], x0, y + T)
+        if title:
+            strip = self.render_texts(W, g["TH"], [(title, W / 2.0, 0.2 * g["TH"], 0.55 * g["TH"], INK)],
+                                      "title")
+            blend_over(canvas, strip, 0, g["M"] // 2)
+
+    def render_texts(self, W, H, texts, name):
+        """Render [(body, centre x, top y, size, sRGB colour)] (pixels, y down)
+        into a WxH RGBA array: Workbench, flat light, transparent film."""
+        bpy = self.bpy
+        s = bpy.data.scenes.new("kindred portrait " + name)
+        made = []
+        try:
+            r = s.render
+            r.resolution_x, r.resolution_y = W, H
+            r.resolution_percentage = 100
+            r.film_transparent = True
+            r.dither_intensity = 0.0
+            r.image_settings.file_format = "PNG"
+            r.image_settings.color_mode = "RGBA"
+            try:
+                s.view_settings.view_transform = "Standard"
+            except Exception:
+                pass
+            set_engine(bpy, s, "workbench", 1)
+            s.display.shading.light = "FLAT"
+            s.display.shading.color_type = "MATERIAL"
+            cd = bpy.data.cameras.new("Label Camera")
+            cd.type = "ORTHO"
+            cd.sensor_fit = "AUTO"
+            cd.ortho_scale = float(max(W, H))
+            cd.clip_start, cd.clip_end = 1.0, 100.0
+            cam = bpy.data.objects.new("Label Camera", cd)
+            cam.location = (W / 2.0, -10.0, -H / 2.0)
+            cam.rotation_euler = (math.pi / 2, 0.0, 0.0)
+            s.collection.objects.link(cam)
+            s.camera = cam
+            made += [cam, cd]
+            mats = {}
+            for body, x, y, size, colour in texts:
+                if colour not in mats:
+                    mats[colour] = flat_material(bpy, "kindred portrait text",
+                                                 tuple(srgb_to_linear(c) for c in colour) + (1.0,))
+                    made.append(mats[colour])
+                cu = bpy.data.curves.new("label", "FONT")
+                cu.body = body
+                cu.align_x = "CENTER"
+                cu.align_y = "TOP"
+                cu.size = size
+                cu.materials.append(mats[colour])
+                ob = bpy.data.objects.new("label", cu)
+                ob.location = (x, 0.0, -y)
+                ob.rotation_euler = (math.pi / 2, 0.0, 0.0)
+                s.collection.objects.link(ob)
+                made.extend([ob, cu])
+            path = os.path.join(self.tmp, name + ".png")
+            render_still(bpy, s, path)
+            px = load_rgba(bpy, path)
+            os.remove(path)
+        finally:
+            for d in made:
+                for coll in (bpy.data.objects, bpy.data.cameras, bpy.data.curves, bpy.data.materials):
+                    try:
+                        if d.name in coll and coll[d.name] == d:
+                            coll.remove(d)
+                            break
+                    except Exception:
+                        pass
+            bpy.data.scenes.remove(s)
+        return px
+
+
+def srgb_to_linear(c):
+    return c / 12.92 if c <= 0.04045 else ((c + 0.055) / 1.055) ** 2.4
+
+
+def blend_over(canvas, rgba, x0, y0):
+    """Alpha-blend an RGBA array onto canvas at (x0, y0), clipped to it."""
+    H, W = canvas.shape[:2]
+    h, w = rgba.shape[:2]
+    cx0, cy0 = max(0, x0), max(0, y0)
+    cx1, cy1 = min(W, x0 + w), min(H, y0 + h)
+    if cx1 <= cx0 or cy1 <= cy0:
+        return
+    src = rgba[cy0 - y0:cy1 - y0, cx0 - x0:cx1 - x0]
+    a = src[..., 3:4]
+    dst = canvas[cy0:cy1, cx0:cx1]
+    dst[:] = src[..., :3] * a + dst * (1 - a)
+
+
+def default_couple(m):
+    """The couple of the last generation with the most children (first in the
+    manifest on a tie), else the first couple with children."""
+    gen = {i["id"]: i["generation"] for i in m["individuals"]}
+    withkids = [c for c in m.get("couples", []) if c.get("children")]
+    if not withkids:
+        return None
+    last = max(max(gen[c["father"]], gen[c["mother"]]) for c in withkids)
+    best = None
+    for c in withkids:
+        if max(gen[c["father"]], gen[c["mother"]]) == last:
+            if best is None or len(c["children"]) > len(best["children"]):
+                best = c
+    return best or withkids[0]
+
+
+def find_couple(m, manifest_path, pair):
+    for c in m.get("couples", []):
+        if {c["father"], c["mother"]} == set(pair) and len(set(pair)) == 2:
+            return c
+    ids = {i["id"] for i in m["individuals"]}
+    unknown = [x for x in pair if x not in ids]
+    if unknown:
+        raise KindredError("%s: --couple: unknown individual %r" % (manifest_path, unknown[0]))
+    raise KindredError("%s: --couple: %s and %s are not a couple in this manifest"
+                       % (manifest_path, pair[0], pair[1]))
+
+
+def render_portrait_sheets(bpy, ns, m, people):
+    import time
+    manifest_path = os.path.abspath(ns.manifest)
+    jobs = []
+    if ns.portraits:
+        layout = {i["id"]: (float(i["layout"][0]), float(i["layout"][1])) for i in m["individuals"]}
+        couples = [(c["father"], c["mother"], list(c.get("children", []))) for c in m.get("couples", [])]
+        name = m.get("lineage") or os.path.basename(os.path.dirname(manifest_path))
+        jobs.append((ns.portraits, "--portraits", layout, couples, "%s: portraits" % name))
+    if ns.contact_sheet:
+        c = find_couple(m, manifest_path, ns.couple) if ns.couple else default_couple(m)
+        if c is None:
+            raise KindredError("%s: no couple with children for --contact-sheet" % manifest_path)
+        kids = list(c["children"])
+        n = len(kids)
+        layout = {c["father"]: ((n - 1) / 2.0 - 0.5, 0.0), c["mother"]: ((n - 1) / 2.0 + 0.5, 0.0)}
+        for k, ch in enumerate(kids):
+            layout[ch] = (float(k), 1.0)
+        title = "%s \u00d7 %s and their children" % (c["father"], c["mother"])
+        jobs.append((ns.contact_sheet, "--contact-sheet", layout, [(c["father"], c["mother"], kids)], title))
+    for out, flag, *_ in jobs:
+        d = os.path.dirname(os.path.abspath(out))
+        if d and not os.path.isdir(d):
+            raise KindredError("%s: folder does not exist for %s" % (os.path.abspath(out), flag))
+    if not jobs:
+        return
+    fix_numpy_for_old_gltf()
+    rig = Portraits(bpy, ns, m, people)
+    try:
+        for out, flag, layout, couples, title in jobs:
+            out = os.path.abspath(out)
+            t0 = time.time()
+            before = rig.seconds
+            w, h, _ = rig.sheet(out, layout, couples, title)
+            print("%s: %s %s (%dx%d, %d individuals, %.1f s, %.1f s in tile renders)"
+                  % (PROG, flag.lstrip("-").replace("-", " "), out, w, h, len(layout),
+                     time.time() - t0, rig.seconds - before))
+    finally:
+        rig.close()
+
+
 def main(argv=None):
     ns = parse_args(script_args(argv))
     import bpy
 
-    build(bpy, ns)
+    built = build(bpy, ns)
     scene = bpy.context.scene
     if ns.blend:
         out = os.path.abspath(ns.blend)
@@ -619,6 +1199,8 @@ def main(argv=None):
         if not os.path.isfile(out):
             raise KindredError("%s: render wrote no file" % out)
         print("%s: rendered %s" % (PROG, out))
+    m, people = built
+    render_portrait_sheets(bpy, ns, m, people)
     return 0
 
 
