@@ -1126,8 +1126,9 @@ def find_couple(m, manifest_path, pair):
                        % (manifest_path, pair[0], pair[1]))
 
 
-def render_portrait_sheets(bpy, ns, m, people):
-    import time
+def plan_portraits(ns, m):
+    """The sheets asked for, checked before anything is imported or saved:
+    [(out, flag, layout {id: (x, y)}, couples [(father, mother, children)], title)]."""
     manifest_path = os.path.abspath(ns.manifest)
     jobs = []
     if ns.portraits:
@@ -1150,9 +1151,13 @@ def render_portrait_sheets(bpy, ns, m, people):
         d = os.path.dirname(os.path.abspath(out))
         if d and not os.path.isdir(d):
             raise KindredError("%s: folder does not exist for %s" % (os.path.abspath(out), flag))
+    return jobs
+
+
+def render_portrait_sheets(bpy, ns, m, people, jobs):
+    import time
     if not jobs:
         return
-    fix_numpy_for_old_gltf()
     rig = Portraits(bpy, ns, m, people)
     try:
         for out, flag, layout, couples, title in jobs:
@@ -1169,6 +1174,7 @@ def render_portrait_sheets(bpy, ns, m, people):
 
 def main(argv=None):
     ns = parse_args(script_args(argv))
+    portrait_jobs = plan_portraits(ns, load_manifest(os.path.abspath(ns.manifest)))
     import bpy
 
     built = build(bpy, ns)
@@ -1200,7 +1206,7 @@ def main(argv=None):
             raise KindredError("%s: render wrote no file" % out)
         print("%s: rendered %s" % (PROG, out))
     m, people = built
-    render_portrait_sheets(bpy, ns, m, people)
+    render_portrait_sheets(bpy, ns, m, people, portrait_jobs)
     return 0
 
 

@@ -34,6 +34,21 @@ pub struct TreeOptions {
     pub scratch: Option<PathBuf>,
 }
 
+/// Head close-ups the tree step renders as well (all optional): see
+/// `docs/blender.md`, "Portraits".
+#[derive(Clone, Debug, Default)]
+pub struct PortraitOptions {
+    /// Every individual's head, front and three-quarter, laid out as the tree.
+    pub portraits: Option<PathBuf>,
+    /// One couple and their children, front and three-quarter.
+    pub contact_sheet: Option<PathBuf>,
+    /// The couple of the contact sheet, `(father, mother)` (default: the
+    /// couple of the last generation with the most children).
+    pub couple: Option<(String, String)>,
+    /// Size of one head tile in pixels (default: the script's, 256).
+    pub tile: Option<u32>,
+}
+
 /// Finds Blender: the explicit path, `$KINDRED_BLENDER`, or `blender` on `PATH`.
 pub fn find_blender(explicit: Option<&Path>) -> Result<PathBuf> {
     let candidate = explicit
@@ -64,6 +79,12 @@ pub fn find_blender(explicit: Option<&Path>) -> Result<PathBuf> {
 
 /// Runs the tree script on a run's output folder.
 pub fn tree(options: &TreeOptions) -> Result<PathBuf> {
+    tree_with_portraits(options, &PortraitOptions::default())
+}
+
+/// Runs the tree script on a run's output folder and renders the portraits
+/// asked for.
+pub fn tree_with_portraits(options: &TreeOptions, portraits: &PortraitOptions) -> Result<PathBuf> {
     let blender = find_blender(options.blender.as_deref())?;
     let manifest = options.output.join(crate::output::MANIFEST);
     if !manifest.is_file() {
@@ -95,6 +116,18 @@ pub fn tree(options: &TreeOptions) -> Result<PathBuf> {
         .arg(&blend);
     if let Some(png) = &options.render {
         command.arg("--render").arg(png);
+    }
+    if let Some(png) = &portraits.portraits {
+        command.arg("--portraits").arg(png);
+    }
+    if let Some(png) = &portraits.contact_sheet {
+        command.arg("--contact-sheet").arg(png);
+    }
+    if let Some((father, mother)) = &portraits.couple {
+        command.arg("--couple").arg(format!("{father},{mother}"));
+    }
+    if let Some(tile) = portraits.tile {
+        command.arg("--tile").arg(tile.to_string());
     }
     let output = command.output();
     let _ = std::fs::remove_dir_all(&script_dir);

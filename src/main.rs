@@ -46,7 +46,7 @@ enum Command {
         #[arg(long)]
         allow_outside: bool,
     },
-    /// Import a run's output into Blender as a family tree (.blend, optional PNG).
+    /// Import a run's output into Blender as a family tree (.blend, optional PNG preview and head portraits).
     Tree {
         /// The output folder of `kindred run` (holding manifest.json).
         output: PathBuf,
@@ -57,6 +57,20 @@ enum Command {
         /// Render a PNG preview here.
         #[arg(long)]
         render: Option<PathBuf>,
+        /// Render every individual's head (front and three-quarter view), laid out as
+        /// the tree, into this PNG.
+        #[arg(long, value_name = "PNG")]
+        portraits: Option<PathBuf>,
+        /// Render one couple and their children (front and three-quarter view) into this PNG.
+        #[arg(long, value_name = "PNG")]
+        contact_sheet: Option<PathBuf>,
+        /// The couple of --contact-sheet (default: the couple of the last generation
+        /// with the most children).
+        #[arg(long, value_name = "FATHER,MOTHER", requires = "contact_sheet", value_parser = parse_couple)]
+        couple: Option<(String, String)>,
+        /// Size of one head tile in pixels, 32 to 2048 (default: 256).
+        #[arg(long, value_name = "PX", value_parser = clap::value_parser!(u32).range(32..=2048))]
+        tile: Option<u32>,
         /// The Blender executable (default: $KINDRED_BLENDER, then `blender` on PATH).
         #[arg(long)]
         blender: Option<PathBuf>,
@@ -146,14 +160,26 @@ fn main() -> ExitCode {
             output,
             blend,
             render,
+            portraits,
+            contact_sheet,
+            couple,
+            tile,
             blender,
-        } => kindred::blender::tree(&kindred::blender::TreeOptions {
-            output,
-            blend,
-            render,
-            blender,
-            scratch: None,
-        })
+        } => kindred::blender::tree_with_portraits(
+            &kindred::blender::TreeOptions {
+                output,
+                blend,
+                render,
+                blender,
+                scratch: None,
+            },
+            &kindred::blender::PortraitOptions {
+                portraits,
+                contact_sheet,
+                couple,
+                tile,
+            },
+        )
         .map(|blend| {
             eprintln!("saved {}", blend.display());
         }),
@@ -279,5 +305,15 @@ fn report(error: &Error) {
     while let Some(cause) = source {
         let _ = writeln!(stderr, "  caused by: {cause}");
         source = cause.source();
+    }
+}
+
+/// `FATHER,MOTHER` for `kindred tree --couple`.
+fn parse_couple(value: &str) -> Result<(String, String), String> {
+    match value.split(',').map(str::trim).collect::<Vec<_>>()[..] {
+        [father, mother] if !father.is_empty() && !mother.is_empty() => {
+            Ok((father.to_string(), mother.to_string()))
+        }
+        _ => Err("expected FATHER,MOTHER (two ids separated by a comma)".into()),
     }
 }
