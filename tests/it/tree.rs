@@ -83,3 +83,94 @@ fn tree_needs_a_run_first() {
     assert_eq!(empty.status.code(), Some(2));
     assert!(String::from_utf8_lossy(&empty.stderr).contains("run `kindred run` first"));
 }
+
+/// Width and height from a PNG's IHDR chunk.
+fn png_size(path: &std::path::Path) -> (u32, u32) {
+    let bytes = std::fs::read(path).unwrap_or_else(|e| panic!("{}: {e}", path.display()));
+    assert!(
+        bytes.starts_with(b"\x89PNG\r\n\x1a\n") && &bytes[12..16] == b"IHDR",
+        "{}: not a PNG",
+        path.display()
+    );
+    let word = |at: usize| u32::from_be_bytes(bytes[at..at + 4].try_into().expect("4 bytes"));
+    (word(16), word(20))
+}
+
+#[test]
+fn tree_renders_portraits_and_a_contact_sheet() {
+    let (dir, out) = case1_output();
+    let portraits = dir.path().join("faces.png");
+    let sheet = dir.path().join("kofi_yui.png");
+    let tree = kindred()
+        .arg("tree")
+        .arg(&out)
+        .arg("--portraits")
+        .arg(&portraits)
+        .arg("--contact-sheet")
+        .arg(&sheet)
+        .args(["--couple", "kofi,yui", "--tile", "64"])
+        .output()
+        .expect("tree");
+    assert!(
+        tree.status.success(),
+        "kindred tree --portraits failed: {}",
+        String::from_utf8_lossy(&tree.stderr)
+    );
+    assert!(dir.path().join("case1.blend").is_file(), "no .blend saved");
+    // docs/blender.md, "Portraits": tile T = 64 gives cells 2T + T/16 = 132 px
+    // wide and T + T/4 = 80 px tall, 164 px per layout unit along a row, 112 px
+    // per row, a margin of 16 px and a 16 px title strip. kofi and yui over their
+    // three children: children at x = 0, 1, 2, two rows.
+    assert_eq!(
+        png_size(&sheet),
+        (2 * 16 + 2 * 164 + 132, 2 * 16 + 16 + 112 + 80)
+    );
+    // case1's layout spans x 0..6.5 in four rows (generations 0..3).
+    assert_eq!(
+        png_size(&portraits),
+        (2 * 16 + 1066 + 132, 2 * 16 + 16 + 3 * 112 + 80)
+    );
+}
+
+#[test]
+fn tree_refuses_a_couple_that_is_not_one() {
+    let (dir, out) = case1_output();
+    let sheet = dir.path().join("sheet.png");
+    let tree = kindred()
+        .arg("tree")
+        .arg(&out)
+        .arg("--contact-sheet")
+        .arg(&sheet)
+        .args(["--couple", "kofi,mei"])
+        .output()
+        .expect("tree");
+    assert_eq!(tree.status.code(), Some(6), "exit code 6 = Blender failed");
+    let stderr = String::from_utf8_lossy(&tree.stderr);
+    assert!(
+        stderr.contains("kofi and mei are not a couple") && stderr.contains("manifest.json"),
+        "{stderr}"
+    );
+    assert!(!sheet.exists() && !dir.path().join("case1.blend").exists());
+
+    let alone = kindred()
+        .arg("tree")
+        .arg(&out)
+        .args(["--couple", "kofi,yui"])
+        .output()
+        .expect("tree");
+    assert_eq!(
+        alone.status.code(),
+        Some(2),
+        "--couple needs --contact-sheet"
+    );
+    let bad = kindred()
+        .arg("tree")
+        .arg(&out)
+        .arg("--contact-sheet")
+        .arg(&sheet)
+        .args(["--couple", "kofi"])
+        .output()
+        .expect("tree");
+    assert_eq!(bad.status.code(), Some(2));
+    assert!(String::from_utf8_lossy(&bad.stderr).contains("FATHER,MOTHER"));
+}
