@@ -953,27 +953,11 @@ class Portraits:
             canvas[max(0, y0 - th // 2):y1 + th - th // 2, max(0, x - th // 2):x - th // 2 + th] = ink
 
         # Connectors first: tiles and labels go over them.
-        for f, mo, kids in couples:
-            (fx, fy), (mx, my) = cells[f], cells[mo]
-            left, right = sorted(((fx, fy), (mx, my)))
-            y_mar = rnd((fy + my) / 2 + T / 2)
-            x0, x1 = left[0] + g["CW"], right[0]
-            if x1 <= x0:  # overlapping cells: join their centres
-                x0, x1 = left[0] + g["CW"] // 2, right[0] + g["CW"] // 2
-            if left[1] != right[1]:  # spouses in different rows: a dog-leg
-                vline(x0, left[1] + T // 2, y_mar)
-                vline(x1, right[1] + T // 2, y_mar)
-            hline(x0, x1, y_mar)
-            xm = rnd((x0 + x1) / 2)
-            for ch in kids:
-                cx, cy = cells[ch]
-                ccx = cx + g["CW"] // 2
-                bus = cy - (T // 2) // 2
-                if bus <= y_mar:
-                    bus = rnd((y_mar + cy) / 2)
-                vline(xm, y_mar, bus)
-                hline(xm, ccx, bus)
-                vline(ccx, bus, cy)
+        for kind, a, b, c in connector_segments(cells, couples, g):
+            if kind == "h":
+                hline(a, b, c)
+            else:
+                vline(a, b, c)
 
         t0 = time.time()
         for iid, (x, y) in cells.items():
@@ -1078,6 +1062,57 @@ class Portraits:
                         pass
             bpy.data.scenes.remove(s)
         return px
+
+
+def connector_segments(cells, couples, g):
+    """Marriage and descent lines of a sheet as ("h", x0, x1, y) and
+    ("v", x, y0, y1) segments (pixels). Each couple's children hang from a
+    bus line in the gap above their row; couples whose buses would overlap in
+    one gap get buses at different heights, so each child's line leads back
+    to its own parents."""
+    T, CW = g["T"], g["CW"]
+    gap = g["PY"] - g["CH"]
+    segs, buses = [], []
+    for f, mo, kids in couples:
+        (fx, fy), (mx, my) = cells[f], cells[mo]
+        left, right = sorted(((fx, fy), (mx, my)))
+        y_mar = rnd((fy + my) / 2 + T / 2)
+        x0, x1 = left[0] + CW, right[0]
+        if x1 <= x0:  # overlapping cells: join their centres
+            x0, x1 = left[0] + CW // 2, right[0] + CW // 2
+        if left[1] != right[1]:  # spouses in different rows: a dog-leg
+            segs.append(("v", x0, left[1] + T // 2, y_mar))
+            segs.append(("v", x1, right[1] + T // 2, y_mar))
+        segs.append(("h", x0, x1, y_mar))
+        xm = rnd((x0 + x1) / 2)
+        rows = {}
+        for ch in kids:
+            rows.setdefault(cells[ch][1], []).append(cells[ch][0] + CW // 2)
+        for cy, xs in sorted(rows.items()):
+            buses.append({"row": cy, "lo": min(xs + [xm]), "hi": max(xs + [xm]), "xm": xm,
+                          "y_mar": y_mar, "kids": xs})
+    # Interval colouring per row: a bus takes the lowest level free at its span.
+    levels = {}
+    for bus in sorted(buses, key=lambda b: (b["row"], b["lo"], b["hi"])):
+        ends = levels.setdefault(bus["row"], [])
+        for k, end in enumerate(ends):
+            if end < bus["lo"] - max(4, T // 16):
+                ends[k] = bus["hi"]
+                bus["level"] = k
+                break
+        else:
+            bus["level"] = len(ends)
+            ends.append(bus["hi"])
+    for bus in buses:
+        n = len(levels[bus["row"]])
+        y = bus["row"] - rnd(gap * (bus["level"] + 1) / (n + 1))
+        if y <= bus["y_mar"]:  # children beside their parents: halfway down
+            y = rnd((bus["y_mar"] + bus["row"]) / 2)
+        segs.append(("v", bus["xm"], bus["y_mar"], y))
+        segs.append(("h", bus["lo"], bus["hi"], y))
+        for x in bus["kids"]:
+            segs.append(("v", x, y, bus["row"]))
+    return segs
 
 
 def srgb_to_linear(c):
