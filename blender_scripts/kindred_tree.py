@@ -792,7 +792,7 @@ def portrait_scene(bpy, ns):
     cam = bpy.data.objects.new("Portrait Camera", bpy.data.cameras.new("Portrait Camera"))
     s.collection.objects.link(cam)
     s.camera = cam
-    for name, direction, energy in (("Key", (-0.55, 0.45, 1.0), 3.0), ("Fill", (0.9, 0.05, 0.55), 1.1)):
+    for name, direction, energy in (("Key", (-0.55, 0.45, 1.0), 2.2), ("Fill", (0.9, 0.05, 0.55), 0.5)):
         ld = bpy.data.lights.new("Portrait " + name, "SUN")
         ld.energy = energy
         try:
@@ -812,7 +812,7 @@ def portrait_scene(bpy, ns):
             for node in world.node_tree.nodes:
                 if node.type == "BACKGROUND":
                     node.inputs["Color"].default_value = (0.5, 0.5, 0.5, 1.0)
-                    node.inputs["Strength"].default_value = 0.35
+                    node.inputs["Strength"].default_value = 0.25
     except Exception:
         pass
     s.world = world
