@@ -1149,6 +1149,23 @@ def default_couple(m):
     return best or withkids[0]
 
 
+CONTACT_COLUMNS = 4
+
+
+def contact_layout(father, mother, kids):
+    """Layout of a contact sheet: the parents side by side in row 0, the
+    children below, CONTACT_COLUMNS a row when there are more (a short last
+    row centred), the parents centred over the columns."""
+    n = len(kids)
+    cols = n if n <= CONTACT_COLUMNS else CONTACT_COLUMNS
+    layout = {father: ((cols - 1) / 2.0 - 0.5, 0.0), mother: ((cols - 1) / 2.0 + 0.5, 0.0)}
+    for k, ch in enumerate(kids):
+        row, col = divmod(k, cols)
+        in_row = min(cols, n - row * cols)
+        layout[ch] = (col + (cols - in_row) / 2.0, 1.0 + row)
+    return layout
+
+
 def find_couple(m, manifest_path, pair):
     for c in m.get("couples", []):
         if {c["father"], c["mother"]} == set(pair) and len(set(pair)) == 2:
@@ -1175,13 +1192,9 @@ def plan_portraits(ns, m):
         c = find_couple(m, manifest_path, ns.couple) if ns.couple else default_couple(m)
         if c is None:
             raise KindredError("%s: no couple with children for --contact-sheet" % manifest_path)
-        kids = list(c["children"])
-        n = len(kids)
-        layout = {c["father"]: ((n - 1) / 2.0 - 0.5, 0.0), c["mother"]: ((n - 1) / 2.0 + 0.5, 0.0)}
-        for k, ch in enumerate(kids):
-            layout[ch] = (float(k), 1.0)
+        layout = contact_layout(c["father"], c["mother"], list(c["children"]))
         title = "%s \u00d7 %s and their children" % (c["father"], c["mother"])
-        jobs.append((ns.contact_sheet, "--contact-sheet", layout, [(c["father"], c["mother"], kids)], title))
+        jobs.append((ns.contact_sheet, "--contact-sheet", layout, [(c["father"], c["mother"], list(c["children"]))], title))
     for out, flag, *_ in jobs:
         d = os.path.dirname(os.path.abspath(out))
         if d and not os.path.isdir(d):

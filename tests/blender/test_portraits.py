@@ -36,6 +36,26 @@ def geometry(layout, T):
     return W, H, cells, G, LH
 
 
+def contact_layout(father, mother, kids):
+    """The documented contact-sheet layout: parents in row 0 centred over at
+    most 4 columns of children, a short last row centred."""
+    n = len(kids)
+    cols = min(n, 4)
+    layout = {father: ((cols - 1) / 2 - 0.5, 0.0), mother: ((cols - 1) / 2 + 0.5, 0.0)}
+    for k, ch in enumerate(kids):
+        row, col = divmod(k, cols)
+        layout[ch] = (col + (cols - min(cols, n - row * cols)) / 2, 1.0 + row)
+    return layout
+
+
+def test_contact_layout_wraps():
+    lay = contact_layout("F", "M", list("abcdefg"))
+    assert lay["F"] == (1.0, 0.0) and lay["M"] == (2.0, 0.0)
+    assert [lay[k] for k in "abcd"] == [(0, 1), (1, 1), (2, 1), (3, 1)]
+    assert [lay[k] for k in "efg"] == [(0.5, 2), (1.5, 2), (2.5, 2)]
+    assert contact_layout("F", "M", ["a"]) == {"F": (-0.5, 0.0), "M": (0.5, 0.0), "a": (0, 1)}
+
+
 def tiles(px, cells, T, G):
     """{(id, view): HxWx3 int array} cut from a sheet."""
     out = {}
@@ -176,10 +196,7 @@ def test_contact_sheet_default_couple(sheets):
     cands = [c for c in withkids if max(gen[c["father"]], gen[c["mother"]]) == last]
     most = max(len(c["children"]) for c in cands)
     couple = [c for c in cands if len(c["children"]) == most][0]
-    kids = couple["children"]
-    n = len(kids)
-    layout = {couple["father"]: ((n - 1) / 2 - 0.5, 0.0), couple["mother"]: ((n - 1) / 2 + 0.5, 0.0)}
-    layout.update({ch: (float(k), 1.0) for k, ch in enumerate(kids)})
+    layout = contact_layout(couple["father"], couple["mother"], couple["children"])
     W, H, cells, G, _ = geometry(layout, TILE)
     sheet = read_png(sheets.out / "contact.png")[..., :3]
     assert sheet.shape[:2] == (H, W), "contact sheet is %dx%d, want %dx%d" % (sheet.shape[1], sheet.shape[0], W, H)
@@ -203,10 +220,7 @@ def test_contact_sheet_of_a_chosen_couple_orthographic(chosen_couple, case1):
     """--couple in either order; father on the left; orthographic (--lens 0) frames too."""
     m = json.loads((case1 / "manifest.json").read_text())
     c = [c for c in m["couples"] if (c["father"], c["mother"]) == ("kofi", "yui")][0]
-    n = len(c["children"])
-    layout = {"kofi": ((n - 1) / 2 - 0.5, 0.0), "yui": ((n - 1) / 2 + 0.5, 0.0)}
-    layout.update({ch: (float(k), 1.0) for k, ch in enumerate(c["children"])})
-    W, H, cells, G, _ = geometry(layout, 64)
+    W, H, cells, G, _ = geometry(contact_layout("kofi", "yui", c["children"]), 64)
     px = read_png(chosen_couple)[..., :3]
     assert px.shape[:2] == (H, W)
     t = tiles(px, cells, 64, G)
@@ -231,3 +245,25 @@ def test_contact_sheet_bad_couple_portrait_error(blender, case1, tmp_path, coupl
     assert "kindred_tree: error:" in p.stderr and message in p.stderr, p.stderr[-2000:]
     assert str(case1 / "manifest.json") in p.stderr
     assert not blend.exists() and not (tmp_path / "c.png").exists(), "written despite the error"
+
+
+@pytest.fixture(scope="session")
+def case2(request, tmp_path_factory):
+    return rust_lineage("case2", request, tmp_path_factory)
+
+
+def test_contact_sheet_wraps_many_children_portrait(blender, case2, tmp_path):
+    """A couple with more than 4 children: the children wrap into rows of 4."""
+    m = json.loads((case2 / "manifest.json").read_text())
+    c = max(m["couples"], key=lambda c: len(c["children"]))
+    assert len(c["children"]) > 4, "case2 has no couple with more than 4 children any more"
+    png = tmp_path / "big.png"
+    blender.run(TREE, case2 / "manifest.json", "--contact-sheet", png, "--tile", 64,
+                "--couple", "%s,%s" % (c["mother"], c["father"]), check=True)
+    layout = contact_layout(c["father"], c["mother"], c["children"])
+    assert max(y for _, y in layout.values()) >= 2
+    W, H, cells, G, _ = geometry(layout, 64)
+    px = read_png(png)[..., :3]
+    assert px.shape[:2] == (H, W), "contact sheet is %dx%d, want %dx%d" % (px.shape[1], px.shape[0], W, H)
+    for key, tile in tiles(px, cells, 64, G).items():
+        assert tuple(tile[0, 0]) == TILE_BG and foreground(tile).mean() > 0.2, key
