@@ -803,6 +803,7 @@ def portrait_scene(bpy, ns):
         s.collection.objects.link(lo)
         lo.parent = cam
         light_towards(lo, direction)
+        lo["kindred_direction"] = list(direction)
     world = bpy.data.worlds.new("kindred portrait world")
     world.color = (0.25, 0.25, 0.25)
     if bpy.app.version < (5, 0, 0):
@@ -918,6 +919,9 @@ class Portraits:
             self.heads[iid] = head
         angle = 0.0 if view == "front" else self.ns.three_quarter
         frame_head(self.cam, self.heads[iid], angle, self.ns.lens)
+        for light in self.cam.children:  # the key stays on the side the face turns to
+            d = list(light["kindred_direction"])
+            light_towards(light, (-d[0] if angle < 0 else d[0], d[1], d[2]))
         for o in objs:
             self.scene.collection.objects.link(o)
         t0 = time.time()

@@ -267,3 +267,59 @@ def test_contact_sheet_wraps_many_children_portrait(blender, case2, tmp_path):
     assert px.shape[:2] == (H, W), "contact sheet is %dx%d, want %dx%d" % (px.shape[1], px.shape[0], W, H)
     for key, tile in tiles(px, cells, 64, G).items():
         assert tuple(tile[0, 0]) == TILE_BG and foreground(tile).mean() > 0.2, key
+
+
+def _script():
+    """kindred_tree.py as a module (its pure-Python parts need no bpy)."""
+    import importlib.util
+    spec = importlib.util.spec_from_file_location("kindred_tree", TREE)
+    mod = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(mod)
+    return mod
+
+
+def test_portrait_geometry_matches_the_documented_one():
+    kt = _script()
+    lay = {"a": (0.0, 0.0), "b": (1.0, 0.0), "c": (0.5, 1.0), "d": (2.25, 1.0)}
+    for T in (64, 128, 256, 320):
+        W, H, cells, g = kt.sheet_cells(lay, T)
+        assert (W, H, cells) == geometry(lay, T)[:3]
+    for kids in (["a"], list("abc"), list("abcd"), list("abcdefgh"), list("abcdefghij")):
+        assert kt.contact_layout("F", "M", kids) == contact_layout("F", "M", kids)
+
+
+def test_portrait_buses_do_not_overlap(request, tmp_path_factory):
+    """case2: two couples of one row have children in the next; their bus lines
+    lie at different heights wherever they overlap, and every child's line
+    starts on its own parents' bus."""
+    kt = _script()
+    out = rust_lineage("case2", request, tmp_path_factory)
+    m = json.loads((out / "manifest.json").read_text())
+    layout = portrait_layout(m)
+    _, _, cells, g = kt.sheet_cells(layout, 128)
+    couples = [(c["father"], c["mother"], c["children"]) for c in m["couples"]]
+    segs = kt.connector_segments(cells, couples, g)
+    hs = [(min(s[1], s[2]), max(s[1], s[2]), s[3]) for s in segs if s[0] == "h"]
+    for i, a in enumerate(hs):
+        for b in hs[i + 1:]:
+            if a[2] == b[2]:
+                assert a[1] < b[0] or b[1] < a[0], "two connector lines overlap at y=%d: %s %s" % (a[2], a, b)
+    for ch in (i["id"] for i in m["individuals"] if i["father"]):
+        cx, cy = cells[ch]
+        drops = [s for s in segs if s[0] == "v" and s[1] == cx + g["CW"] // 2 and s[3] == cy]
+        assert len(drops) == 1, "%s: %d lines lead into its cell" % (ch, len(drops))
+
+
+def test_default_couple_portrait():
+    kt = _script()
+    ind = lambda i, g: {"id": i, "generation": g}
+    m = {"individuals": [ind("a", 0), ind("b", 0), ind("c", 1), ind("d", 1), ind("e", 2), ind("f", 2),
+                         ind("g", 2)],
+         "couples": [{"father": "a", "mother": "b", "children": ["c", "e", "f"]},
+                     {"father": "c", "mother": "d", "children": ["g"]},
+                     {"father": "e", "mother": "f", "children": []}]}
+    assert kt.default_couple(m)["father"] == "c"  # the last generation with children wins
+    m["couples"].append({"father": "d", "mother": "c", "children": ["e", "f"]})
+    assert kt.default_couple(m)["father"] == "d"  # then the most children
+    m["couples"] = [m["couples"][2]]
+    assert kt.default_couple(m) is None
