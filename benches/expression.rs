@@ -2,10 +2,11 @@
 //! `region` expression), each next to a plain copy of the same bytes so the
 //! ratio is visible (SPEC §9: expression within 3x of copying its bytes):
 //!
-//! - `express/blend`: `Model::express` with blended normals (the default);
+//! - `express/blend`: `Model::express` with blended normals;
 //!   baseline `express/copy_vertex_data`: copying the positions and normals it
 //!   writes (2 × 14,677 × 12 bytes) into reused buffers;
-//! - `express/recompute`: the same with recomputed, seam-welded normals;
+//! - `express/recompute`: the same with recomputed, seam-welded normals
+//!   (the default);
 //! - `glb/write`: encoding the child's GLB (`glb::write`, 634 KB); baseline
 //!   `glb/copy_file_bytes`: copying a 634 KB buffer into a reused one.
 
@@ -24,18 +25,17 @@ fn root() -> PathBuf {
     PathBuf::from(env!("CARGO_MANIFEST_DIR"))
 }
 
-/// case1 (six MakeHuman founders, default genome), optionally with
-/// `normals = "recompute"`.
+/// case1 (six MakeHuman founders, default genome) with `normals =
+/// "recompute"` (the default) or `"blend"`.
 fn lineage(recompute: bool) -> Lineage {
     let path = root().join("examples/case1.toml");
-    let mut text = std::fs::read_to_string(&path).expect("examples/case1.toml");
-    if recompute {
-        text = text.replacen(
-            "expression = \"region\"",
-            "expression = \"region\"\nnormals = \"recompute\"",
-            1,
-        );
-    }
+    let text = std::fs::read_to_string(&path).expect("examples/case1.toml");
+    let normals = if recompute { "recompute" } else { "blend" };
+    let text = text.replacen(
+        "expression = \"region\"",
+        &format!("expression = \"region\"\nnormals = \"{normals}\""),
+        1,
+    );
     kindred::config::load_str(Path::new(&path), &text).expect("case1 loads")
 }
 

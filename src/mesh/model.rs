@@ -79,6 +79,11 @@ struct LocalZone {
     /// feature `ℓ_f(v)` and the normal's `R_f⁻¹ n_f(v) − n_avg(v)`.
     features: Vec<Vec<Vec3>>,
     normal_features: Vec<Vec<Vec3>>,
+    /// Per founder and zone vertex: its own feature and normal feature
+    /// already placed in its frame (`F_f ℓ_f`, `R_f ν_f`), the part of
+    /// `F_body (ℓ_allele − ℓ_body)` that does not depend on the allele.
+    placed: Vec<Vec<Vec3>>,
+    placed_normals: Vec<Vec<Vec3>>,
 }
 
 /// One landmark of a gene in `landmark` expression.
@@ -286,6 +291,8 @@ impl Model {
                 let mut placements = Vec::new();
                 let mut features = Vec::new();
                 let mut normal_features = Vec::new();
+                let mut placed = Vec::new();
+                let mut placed_normals = Vec::new();
                 for (f, (p, q)) in founders.iter().enumerate() {
                     let s = slot(inputs.sexes[f]);
                     let frame = frames::fit(&averages[s], p, &support);
@@ -300,18 +307,25 @@ impl Model {
                     }
                     let placement = placement(&frame);
                     let inverse = placement.rotation.transpose();
-                    features.push(
-                        zone.weights
+                    let feature: Vec<Vec3> = zone
+                        .weights
+                        .iter()
+                        .map(|&(v, _)| frame.unapply(p[v as usize]) - averages[s][v as usize])
+                        .collect();
+                    let normal_feature: Vec<Vec3> = zone
+                        .weights
+                        .iter()
+                        .map(|&(v, _)| inverse * q[v as usize] - average_normals[s][v as usize])
+                        .collect();
+                    placed.push(feature.iter().map(|d| placement.linear * *d).collect());
+                    placed_normals.push(
+                        normal_feature
                             .iter()
-                            .map(|&(v, _)| frame.unapply(p[v as usize]) - averages[s][v as usize])
+                            .map(|d| placement.rotation * *d)
                             .collect(),
                     );
-                    normal_features.push(
-                        zone.weights
-                            .iter()
-                            .map(|&(v, _)| inverse * q[v as usize] - average_normals[s][v as usize])
-                            .collect(),
-                    );
+                    features.push(feature);
+                    normal_features.push(normal_feature);
                     placements.push(placement);
                 }
                 LocalZone {
@@ -319,6 +333,8 @@ impl Model {
                     placements,
                     features,
                     normal_features,
+                    placed,
+                    placed_normals,
                 }
             })
             .collect();
@@ -488,9 +504,8 @@ impl Model {
                         // The body founder's own feature is already there.
                         continue;
                     }
-                    self.place_feature(
+                    place_feature(
                         zone,
-                        &zone.features,
                         &alleles,
                         &body,
                         positions,
@@ -514,7 +529,7 @@ impl Model {
                     }
                     let features = &lz.features;
                     let target: Vec3 = alleles.iter().map(|&(f, y)| features[f] * y).sum();
-                    let shift = relative_to_body(zone, &body, |b| features[b], target, false);
+                    let shift = relative_to_body(zone, &body, |b| features[b], target);
                     for &(v, falloff) in &lz.spheres[s] {
                         positions[v as usize] += shift * falloff;
                     }
@@ -524,52 +539,54 @@ impl Model {
             }
         }
     }
+}
 
-    /// Swaps the body's feature in one zone for the mix of `alleles`.
-    fn place_feature(
-        &self,
-        zone: &LocalZone,
-        features: &[Vec<Vec3>],
-        alleles: &Mix,
-        body: &Mix,
-        positions: &mut [Vec3],
-        mut normals: Option<&mut [Vec3]>,
-    ) {
-        for (k, &(v, w)) in zone.zone.weights.iter().enumerate() {
-            let v = v as usize;
-            let target: Vec3 = alleles.iter().map(|&(f, y)| features[f][k] * y).sum();
-            positions[v] += relative_to_body(zone, body, |b| features[b][k], target, false) * w;
-            if let Some(normals) = normals.as_deref_mut() {
-                let target: Vec3 = alleles
-                    .iter()
-                    .map(|&(f, y)| zone.normal_features[f][k] * y)
-                    .sum();
-                normals[v] +=
-                    relative_to_body(zone, body, |b| zone.normal_features[b][k], target, true) * w;
-            }
+/// Swaps the body's feature in one zone for the mix of `alleles`:
+/// `Σ_body x F_body (target − ℓ_body) = F̄ target − Σ_body x F_body ℓ_body`,
+/// with `F̄ = Σ_body x F_body` once per zone and `F_body ℓ_body` stored.
+fn place_feature(
+    zone: &LocalZone,
+    alleles: &Mix,
+    body: &Mix,
+    positions: &mut [Vec3],
+    mut normals: Option<&mut [Vec3]>,
+) {
+    let (linear, rotation) = if body.is_empty() {
+        (Mat3::IDENTITY, Mat3::IDENTITY)
+    } else {
+        body.iter()
+            .fold((Mat3::ZERO, Mat3::ZERO), |(l, r), &(b, x)| {
+                let p = zone.placements[b];
+                (l + p.linear * x, r + p.rotation * x)
+            })
+    };
+    let mix = |values: &[Vec<Vec3>], terms: &Mix, k: usize| -> Vec3 {
+        terms.iter().map(|&(f, y)| values[f][k] * y).sum()
+    };
+    for (k, &(v, w)) in zone.zone.weights.iter().enumerate() {
+        let v = v as usize;
+        let target = mix(&zone.features, alleles, k);
+        positions[v] += (linear * target - mix(&zone.placed, body, k)) * w;
+        if let Some(normals) = normals.as_deref_mut() {
+            let target = mix(&zone.normal_features, alleles, k);
+            normals[v] += (rotation * target - mix(&zone.placed_normals, body, k)) * w;
         }
     }
 }
 
 /// `Σ_body x · F_body (target − own(body))`, or `target` without a body
-/// gene: a local feature placed in the body founder's frame (its rotation
-/// only, for normals).
+/// gene: a landmark's local displacement placed in the body founder's frame.
 fn relative_to_body(
     zone: &LocalZone,
     body: &Mix,
     own: impl Fn(usize) -> Vec3,
     target: Vec3,
-    rotation_only: bool,
 ) -> Vec3 {
     if body.is_empty() {
         return target;
     }
     body.iter()
-        .map(|&(b, x)| {
-            let p = zone.placements[b];
-            let frame = if rotation_only { p.rotation } else { p.linear };
-            frame * (target - own(b)) * x
-        })
+        .map(|&(b, x)| zone.placements[b].linear * (target - own(b)) * x)
         .sum()
 }
 
