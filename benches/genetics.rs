@@ -1,15 +1,18 @@
 //! Children's genotypes per second for the default 23-gene genome, one core.
 //!
-//! (a) fecundation from a couple's pools (`CouplePools::child`, the lineage
-//! path), (b) a child from fresh meioses (`fresh_child`, `kindred cross`),
-//! (c) one meiosis (four gametes). Goal (SPEC §9): >= 10 million genotypes/s.
+//! (a) a child from a fresh meiosis of each parent (`family::child`: how a
+//! lineage breeds each child and how `kindred cross` makes its children),
+//! without and with a requested sex, given the stream; (b) the same with
+//! the child's named stream seeded per child, as `breed` does; (c) one
+//! meiosis on masks, and one written out as four gametes.
+//! Goal (SPEC §9): >= 10 million genotypes/s.
 
 use std::hint::black_box;
 use std::path::Path;
 
 use criterion::{Criterion, Throughput, criterion_group, criterion_main};
-use kindred::genetics::family::{CouplePools, fresh_child};
-use kindred::genetics::meiosis::meiosis;
+use kindred::genetics::family::{Conception, child};
+use kindred::genetics::meiosis::{BitSource, Tetrad, meiosis, meiosis_masks};
 use kindred::genetics::{GametePool, Sex};
 use kindred::seed::rng_for;
 
@@ -46,33 +49,67 @@ fn bench(c: &mut Criterion) {
     let mother = &family.genotypes[lineage.person("daughter").expect("daughter")];
     assert_eq!(genome.len(), 23);
 
-    let pools = CouplePools::new(genome, 1, ("son", father), ("daughter", mother), 32);
+    let parents = (father, mother);
     let mut group = c.benchmark_group("genotypes");
     group.throughput(Throughput::Elements(BATCH));
 
-    group.bench_function("pools_child", |b| {
-        let mut rng = rng_for(1, &["bench pools"]);
+    group.bench_function("child", |b| {
+        let mut rng = rng_for(1, &["bench child"]);
+        let mut scratch = Conception::new(genome);
         b.iter(|| {
             for _ in 0..BATCH {
-                black_box(pools.child(genome, alleles, &mut rng, None));
+                black_box(child(
+                    genome,
+                    alleles,
+                    parents,
+                    &mut rng,
+                    None,
+                    &mut scratch,
+                ));
             }
         })
     });
-    group.bench_function("pools_child_of_sex", |b| {
-        let mut rng = rng_for(1, &["bench pools sex"]);
+    group.bench_function("child_of_sex", |b| {
+        let mut rng = rng_for(1, &["bench child sex"]);
+        let mut scratch = Conception::new(genome);
         b.iter(|| {
             for i in 0..BATCH {
                 let sex = if i % 2 == 0 { Sex::Male } else { Sex::Female };
-                black_box(pools.child(genome, alleles, &mut rng, Some(sex)));
+                black_box(child(
+                    genome,
+                    alleles,
+                    parents,
+                    &mut rng,
+                    Some(sex),
+                    &mut scratch,
+                ));
             }
         })
     });
-    group.bench_function("fresh_child", |b| {
-        let mut rng = rng_for(1, &["bench fresh"]);
-        let mut scratch = [GametePool::new(genome), GametePool::new(genome)];
+    group.bench_function("child_named_stream", |b| {
+        let names: Vec<String> = (0..BATCH).map(|i| format!("child_{i}")).collect();
+        let mut scratch = Conception::new(genome);
+        b.iter(|| {
+            for name in &names {
+                let mut rng = rng_for(1, &["child", name]);
+                black_box(child(
+                    genome,
+                    alleles,
+                    parents,
+                    &mut rng,
+                    None,
+                    &mut scratch,
+                ));
+            }
+        })
+    });
+    group.bench_function("meiosis_masks", |b| {
+        let mut rng = rng_for(1, &["bench masks"]);
+        let mut tetrads: Vec<Tetrad> = vec![[0; 4]; genome.chromosomes.len()];
         b.iter(|| {
             for _ in 0..BATCH {
-                black_box(fresh_child(genome, father, mother, &mut rng, &mut scratch));
+                meiosis_masks(genome, &mut rng, &mut BitSource::default(), &mut tetrads);
+                black_box(&tetrads);
             }
         })
     });

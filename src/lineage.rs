@@ -12,7 +12,7 @@ use crate::genetics::family::{Family, breed};
 use crate::genetics::pedigree::Pedigree;
 use crate::genetics::{AlleleTable, DominanceMode, GeneIndex, Genome};
 
-/// Default number of meioses per parent and couple.
+/// `meioses_per_parent` when not written (no longer used by breeding).
 pub const DEFAULT_MEIOSES_PER_PARENT: u32 = 32;
 /// The most meioses per parent a lineage may ask for.
 pub const MAX_MEIOSES_PER_PARENT: u32 = 4096;
@@ -133,7 +133,10 @@ pub struct Lineage {
     pub dominance: Vec<DominanceMode>,
     /// Founders, couples, children.
     pub pedigree: Pedigree,
-    /// Meioses per parent that fill a couple's pools.
+    /// `meioses_per_parent` as written (accepted, and range-checked, for
+    /// lineages written when children drew from a couple's pool of that many
+    /// meioses). Breeding no longer reads it: each child has meioses of its
+    /// own (see [`crate::genetics::family`]).
     pub meioses_per_parent: u32,
     /// Mesh of each person (founders only).
     pub meshes: Vec<Option<FileRef>>,
@@ -148,13 +151,7 @@ pub struct Lineage {
 impl Lineage {
     /// Breeds everyone: the genotype and sex of each person.
     pub fn breed(&self) -> Family {
-        breed(
-            &self.genome,
-            &self.alleles,
-            &self.pedigree,
-            self.seed,
-            self.meioses_per_parent,
-        )
+        breed(&self.genome, &self.alleles, &self.pedigree, self.seed)
     }
 
     /// Index of a person by id.

@@ -7,8 +7,8 @@ use serde_json::json;
 
 use crate::describe::{express, genotype_json, genotype_key, phenotype_json, shape_key};
 use crate::error::{Error, Result};
-use crate::genetics::family::fresh_child;
-use crate::genetics::{GametePool, Sex};
+use crate::genetics::Sex;
+use crate::genetics::family::{Conception, child};
 use crate::lineage::Lineage;
 use crate::seed::rng_for;
 
@@ -56,7 +56,7 @@ pub fn cross(lineage: &Lineage, options: &CrossOptions, out: &mut dyn Write) -> 
     let mother = find(&options.mother, "mother", Sex::Female)?;
     let genome = &lineage.genome;
     let mut rng = rng_for(lineage.seed, &["cross", &options.father, &options.mother]);
-    let mut scratch = [GametePool::new(genome), GametePool::new(genome)];
+    let mut scratch = Conception::new(genome);
     let io = |e| Error::io("write", std::path::Path::new("<stdout>"), e);
 
     let mut sexes: BTreeMap<String, u64> = BTreeMap::new();
@@ -64,11 +64,12 @@ pub fn cross(lineage: &Lineage, options: &CrossOptions, out: &mut dyn Write) -> 
     let mut shapes: Vec<BTreeMap<String, u64>> = vec![BTreeMap::new(); genome.len()];
     let mut colours: Vec<BTreeMap<(u32, String), u64>> = vec![BTreeMap::new(); genome.traits.len()];
     for _ in 0..options.count {
-        let child = fresh_child(
+        let child = child(
             genome,
-            &family.genotypes[father],
-            &family.genotypes[mother],
+            &lineage.alleles,
+            (&family.genotypes[father], &family.genotypes[mother]),
             &mut rng,
+            None,
             &mut scratch,
         );
         let phenotype = express(lineage, &child);

@@ -1,21 +1,28 @@
-//! Breeding a pedigree: gamete pools per couple and fecundation per child.
+//! Breeding a pedigree: each child from a meiosis of each parent of its own.
 //!
-//! Every draw comes from an RNG seeded by the lineage seed and stable names
-//! (see [`crate::seed`]), never from processing order: a couple's pools
-//! depend only on the seed, the two ids and the parents' genotypes; a child's
-//! draws only on the seed, its id and those pools. Adding a child or a couple
-//! therefore changes no one already there.
+//! A child's draws come from an RNG seeded by the lineage seed and the
+//! child's id (see [`crate::seed`]), never from processing order: one
+//! meiosis of the father, one of the mother, and the fecundation of one of
+//! the four sperm with one of the four ova. The couple's gamete pools of the
+//! SPEC are thus unbounded, indexed by the child's stable name: no two
+//! siblings share a meiosis, so their relatedness is Mendelian whatever their
+//! sexes (siblings drawing with replacement from a pool of a few meioses
+//! shared gametes, and within a meiosis the X- and Y-bearing sperm carry
+//! complementary chromatids: brothers were more alike than a brother and a
+//! sister). A child depends only on the seed, its id and its parents'
+//! genotypes, so adding a child or a couple changes no one already there.
 
 use rand::Rng;
 
-use super::meiosis::{GAMETES_PER_MEIOSIS, meiosis};
+use super::meiosis::{BitSource, GAMETES_PER_MEIOSIS, Tetrad, meiosis_masks, write_gamete};
 use super::pedigree::{Pedigree, PersonKind};
-use super::{AlleleTable, GametePool, Genome, Genotype, Sex};
+use super::{AlleleTable, Genome, Genotype, Sex};
 use crate::seed::rng_for;
 
-/// Redraws allowed for a child of a requested sex before the deterministic
-/// scan of the pool (the chance of reaching it is 2^-256).
-const SEX_REDRAWS: usize = 256;
+/// Redraws of the fecundation allowed for a child of a requested sex before
+/// the deterministic scan of the sixteen pairs (a meiosis of an XY father
+/// gives two Y sperm of four, so the chance of reaching it is 2^-64).
+const SEX_REDRAWS: usize = 64;
 
 /// The genotypes and sexes of everyone in a pedigree, by person index.
 #[derive(Clone, Debug, PartialEq)]
@@ -26,122 +33,138 @@ pub struct Family {
     pub sexes: Vec<Sex>,
 }
 
-/// The sperm and ovum pools of one couple.
-pub struct CouplePools {
-    /// Father's gametes.
-    pub sperm: GametePool,
-    /// Mother's gametes.
-    pub ova: GametePool,
+/// One conception: a meiosis of each parent and which of their gametes met.
+/// Reused from child to child, so conceiving allocates nothing.
+#[derive(Clone, Debug)]
+pub struct Conception {
+    sperm: Vec<Tetrad>,
+    ova: Vec<Tetrad>,
+    /// Which of the four sperm and which of the four ova.
+    chosen: (usize, usize),
 }
 
-impl CouplePools {
-    /// Fills both pools with `meioses` meioses of each parent.
-    pub fn new(
-        genome: &Genome,
-        seed: u64,
-        father: (&str, &Genotype),
-        mother: (&str, &Genotype),
-        meioses: u32,
-    ) -> Self {
-        let fill = |role: &str, parent: &Genotype| {
-            let mut rng = rng_for(seed, &["gametes", father.0, mother.0, role]);
-            let mut pool = GametePool::new(genome);
-            for _ in 0..meioses {
-                meiosis(genome, parent, &mut rng, &mut pool);
-            }
-            pool
-        };
-        CouplePools {
-            sperm: fill("sperm", father.1),
-            ova: fill("ova", mother.1),
+impl Conception {
+    /// Scratch for a genome.
+    pub fn new(genome: &Genome) -> Self {
+        let blank = vec![[0; GAMETES_PER_MEIOSIS]; genome.chromosomes.len()];
+        Conception {
+            sperm: blank.clone(),
+            ova: blank,
+            chosen: (0, 0),
         }
     }
 
-    /// Fecundation of one sperm and one ovum drawn from the pools with `rng`,
-    /// redrawn until the child has the requested sex.
-    pub fn child<R: Rng + ?Sized>(
-        &self,
+    /// Runs one meiosis of each parent and fecundates one of the four sperm
+    /// with one of the four ova, redrawn until the child has the requested
+    /// sex. `alleles` is read only when a sex is requested.
+    pub fn conceive<R: Rng + ?Sized>(
+        &mut self,
         genome: &Genome,
         alleles: &AlleleTable,
+        parents: (&Genotype, &Genotype),
         rng: &mut R,
         sex: Option<Sex>,
-    ) -> Genotype {
-        let draw = |rng: &mut R, pool: &GametePool| rng.random_range(0..pool.len() as u32) as usize;
-        let mut sperm = 0;
-        let mut ovum = 0;
+    ) {
+        let mut bits = BitSource::default();
+        meiosis_masks(genome, rng, &mut bits, &mut self.sperm);
+        meiosis_masks(genome, rng, &mut bits, &mut self.ova);
+        // Four bits: the sperm (high two) and the ovum (low two).
+        let mut draw = || {
+            let k = bits.take(rng, 4) as usize;
+            (k >> 2, k & 3)
+        };
+        self.chosen = draw();
+        let Some(sex) = sex else { return };
+        // The child's sex is read from the two gametes' sex alleles alone.
+        let gene = genome.sex_gene;
+        let chromosome = genome.genes[gene].chromosome;
+        let bit = gene - genome.chromosomes[chromosome].genes.start;
+        let carries_y = |parent: &Genotype, tetrad: &Tetrad| {
+            tetrad.map(|mask| alleles.is_y(parent.pair(gene)[(mask >> bit & 1) as usize]))
+        };
+        let sperm_y = carries_y(parents.0, &self.sperm[chromosome]);
+        let ovum_y = carries_y(parents.1, &self.ova[chromosome]);
+        let fits = |(s, o): (usize, usize)| (sperm_y[s] || ovum_y[o]) == (sex == Sex::Male);
         for _ in 0..SEX_REDRAWS {
-            sperm = draw(rng, &self.sperm);
-            ovum = draw(rng, &self.ova);
-            // The child's sex is read from the two gametes' sex alleles, so a
-            // redraw builds (allocates) no genotype; same draws, same result.
-            let is_male = || {
-                alleles.is_y(self.sperm.get(sperm).alleles[genome.sex_gene])
-                    || alleles.is_y(self.ova.get(ovum).alleles[genome.sex_gene])
-            };
-            if sex.is_none_or(|s| (s == Sex::Male) == is_male()) {
-                return Genotype::fecundation(self.sperm.get(sperm), self.ova.get(ovum));
+            if fits(self.chosen) {
+                return;
             }
+            self.chosen = draw();
         }
-        // Every meiosis of an XY father yields two X and two Y sperm, so a
-        // sperm of the right kind is in the pool.
-        let wants_y = sex == Some(Sex::Male);
-        let start = sperm;
-        let n = self.sperm.len();
-        let sperm = (0..n)
-            .map(|k| (start + k) % n)
-            .find(|&i| alleles.is_y(self.sperm.get(i).alleles[genome.sex_gene]) == wants_y)
-            .unwrap_or(start);
-        Genotype::fecundation(self.sperm.get(sperm), self.ova.get(ovum))
+        // Deterministic scan from the last draw; on a validated lineage
+        // (XY fathers) a pair of the right kind exists.
+        let start = self.chosen.0 * 4 + self.chosen.1;
+        self.chosen = (0..16)
+            .map(|k| ((start + k) % 16 / 4, (start + k) % 4))
+            .find(|&pair| fits(pair))
+            .unwrap_or(self.chosen);
+    }
+
+    /// The chosen sperm's mask on each chromosome.
+    pub fn sperm(&self) -> impl Iterator<Item = u64> + Clone + '_ {
+        let k = self.chosen.0;
+        self.sperm.iter().map(move |t| t[k])
+    }
+
+    /// The chosen ovum's mask on each chromosome.
+    pub fn ovum(&self) -> impl Iterator<Item = u64> + Clone + '_ {
+        let k = self.chosen.1;
+        self.ova.iter().map(move |t| t[k])
+    }
+
+    /// The child's genotype.
+    pub fn genotype(&self, genome: &Genome, father: &Genotype, mother: &Genotype) -> Genotype {
+        let mut child = Genotype::blank(genome);
+        let (alleles, origins) = child.parts_mut();
+        let (sperm, ovum) = alleles.split_at_mut(genome.len());
+        write_gamete(genome, father, self.sperm(), sperm);
+        write_gamete(genome, mother, self.ovum(), ovum);
+        for (o, mask) in origins.iter_mut().zip(self.sperm().chain(self.ovum())) {
+            *o = mask;
+        }
+        child
     }
 }
 
-/// Breeds everyone in the pedigree. `meioses` is the pool size per parent.
-pub fn breed(
+/// One child of two genotypes from a fresh meiosis of each, of the requested
+/// sex if any: how a lineage breeds each child, and `kindred cross`.
+pub fn child<R: Rng + ?Sized>(
     genome: &Genome,
     alleles: &AlleleTable,
-    pedigree: &Pedigree,
-    seed: u64,
-    meioses: u32,
-) -> Family {
+    (father, mother): (&Genotype, &Genotype),
+    rng: &mut R,
+    sex: Option<Sex>,
+    scratch: &mut Conception,
+) -> Genotype {
+    scratch.conceive(genome, alleles, (father, mother), rng, sex);
+    scratch.genotype(genome, father, mother)
+}
+
+/// Breeds everyone in the pedigree.
+pub fn breed(genome: &Genome, alleles: &AlleleTable, pedigree: &Pedigree, seed: u64) -> Family {
     let n = pedigree.persons.len();
     let mut genotypes: Vec<Option<Genotype>> = vec![None; n];
-    let mut pools: Vec<Option<CouplePools>> = (0..pedigree.couples.len()).map(|_| None).collect();
-    // Children still to breed per couple: a couple's pools are dropped after
-    // its last child, so memory stays flat in the number of couples.
-    let mut left: Vec<usize> = pedigree.couples.iter().map(|c| c.children.len()).collect();
+    let mut scratch = Conception::new(genome);
     for &p in &pedigree.order {
         let person = &pedigree.persons[p];
         let genotype = match (&person.kind, pedigree.parents[p]) {
             (PersonKind::Founder { genotype, .. }, _) => genotype.clone(),
             (PersonKind::Child { .. }, Some(c)) => {
                 let couple = &pedigree.couples[c];
-                let pool = pools[c].get_or_insert_with(|| {
-                    let genotype_of = |i: usize| {
-                        genotypes[i]
-                            .as_ref()
-                            .expect("parents are bred before children")
-                    };
-                    CouplePools::new(
-                        genome,
-                        seed,
-                        (
-                            &pedigree.persons[couple.father].id,
-                            genotype_of(couple.father),
-                        ),
-                        (
-                            &pedigree.persons[couple.mother].id,
-                            genotype_of(couple.mother),
-                        ),
-                        meioses.max(1),
-                    )
-                });
+                let parent = |i: usize| {
+                    genotypes[i]
+                        .as_ref()
+                        .expect("parents are bred before children")
+                };
                 let mut rng = rng_for(seed, &["child", &person.id]);
-                let child = pool.child(genome, alleles, &mut rng, pedigree.required_sex[p]);
-                left[c] -= 1;
-                if left[c] == 0 {
-                    pools[c] = None;
-                }
-                child
+                child(
+                    genome,
+                    alleles,
+                    (parent(couple.father), parent(couple.mother)),
+                    &mut rng,
+                    pedigree.required_sex[p],
+                    &mut scratch,
+                )
             }
             (PersonKind::Child { .. }, None) => unreachable!("a validated pedigree has no orphans"),
         };
@@ -153,23 +176,4 @@ pub fn breed(
         .collect();
     let sexes = genotypes.iter().map(|g| g.sex(genome, alleles)).collect();
     Family { genotypes, sexes }
-}
-
-/// One child of two genotypes from fresh meioses (an unbounded gamete pool):
-/// the Mendelian expectation, used by `kindred cross`.
-pub fn fresh_child<R: Rng + ?Sized>(
-    genome: &Genome,
-    father: &Genotype,
-    mother: &Genotype,
-    rng: &mut R,
-    scratch: &mut [GametePool; 2],
-) -> Genotype {
-    let [sperm, ova] = scratch;
-    sperm.clear();
-    ova.clear();
-    meiosis(genome, father, rng, sperm);
-    meiosis(genome, mother, rng, ova);
-    let s = rng.random_range(0..GAMETES_PER_MEIOSIS as u32) as usize;
-    let o = rng.random_range(0..GAMETES_PER_MEIOSIS as u32) as usize;
-    Genotype::fecundation(sperm.get(s), ova.get(o))
 }

@@ -10,15 +10,19 @@
 //! 3. metaphase I sends each homolog pair to one of two cells;
 //! 4. metaphase II sends each sister of a cell to one of two gametes.
 //!
-//! The four gametes are then written from the masks.
+//! The four steps need only the masks ([`meiosis_masks`]); a gamete's alleles
+//! are then written from its masks ([`write_gamete`]).
 
 use rand::Rng;
 
 use super::genome::{Chromosome, CrossoverModel, Genome};
-use super::{GametePool, Genotype};
+use super::{AlleleId, GametePool, Genotype};
 
 /// Gametes produced by one meiosis.
 pub const GAMETES_PER_MEIOSIS: usize = 4;
+
+/// The chromatid masks of one chromosome in the four gametes of a meiosis.
+pub type Tetrad = [u64; GAMETES_PER_MEIOSIS];
 
 /// Runs one meiosis of `parent` and appends its four gametes to `pool`.
 pub fn meiosis<R: Rng + ?Sized>(
@@ -29,48 +33,83 @@ pub fn meiosis<R: Rng + ?Sized>(
 ) {
     let genes = genome.len();
     let chromosomes = genome.chromosomes.len();
-    let paternal = parent.paternal();
-    let maternal = parent.maternal();
+    let mut tetrads = vec![[0; GAMETES_PER_MEIOSIS]; chromosomes];
+    meiosis_masks(genome, rng, &mut BitSource::default(), &mut tetrads);
     let (alleles, origins) = pool.push_blank(GAMETES_PER_MEIOSIS);
-    let mut bits = BitSource::default();
+    for gamete in 0..GAMETES_PER_MEIOSIS {
+        let masks = tetrads.iter().map(|t| t[gamete]);
+        let out = &mut origins[gamete * chromosomes..(gamete + 1) * chromosomes];
+        for (o, mask) in out.iter_mut().zip(masks.clone()) {
+            *o = mask;
+        }
+        write_gamete(
+            genome,
+            parent,
+            masks,
+            &mut alleles[gamete * genes..(gamete + 1) * genes],
+        );
+    }
+}
 
-    for (c, chromosome) in genome.chromosomes.iter().enumerate() {
+/// The four steps of one meiosis on chromatid masks, which do not depend on
+/// the parent's alleles: `tetrads[c][k]` is gamete `k`'s mask on chromosome
+/// `c` (bit `j` set: gene `j` from the parent's maternal homolog).
+pub fn meiosis_masks<R: Rng + ?Sized>(
+    genome: &Genome,
+    rng: &mut R,
+    outer: &mut BitSource,
+    tetrads: &mut [Tetrad],
+) {
+    // A local copy can stay in registers between refills.
+    let mut local = std::mem::take(outer);
+    let bits = &mut local;
+    for (chromosome, tetrad) in genome.chromosomes.iter().zip(tetrads.iter_mut()) {
         let count = chromosome.genes.len();
         let all = low_bits(count);
-        // 1. duplication.
-        let mut chromatids = [0, 0, all, all];
-        // 2. crossover.
-        match genome.crossover {
-            CrossoverModel::Uniform => uniform_crossover(&mut chromatids, count, rng, &mut bits),
+        // 1. duplication and 2. crossover: chromatids 0, 1 the paternal
+        // sisters, 2, 3 the maternal ones.
+        let [a, b, c, d] = match genome.crossover {
+            CrossoverModel::Uniform => uniform_crossover(all, count, rng, bits),
             CrossoverModel::Map => {
-                map_crossover(&mut chromatids, genome, chromosome, rng, &mut bits)
+                let mut chromatids = [0, 0, all, all];
+                map_crossover(&mut chromatids, genome, chromosome, rng, bits);
+                chromatids
             }
-        }
-        // 3. metaphase I: which homolog pair goes to the first cell.
-        let cells = if bits.bit(rng) {
-            [[0, 1], [2, 3]]
-        } else {
-            [[2, 3], [0, 1]]
         };
-        // 4. metaphase II: which sister of each cell goes to its first gamete.
-        let mut order = [0usize; GAMETES_PER_MEIOSIS];
-        for (cell, pair) in cells.iter().enumerate() {
-            let flip = usize::from(bits.bit(rng));
-            order[2 * cell] = pair[flip];
-            order[2 * cell + 1] = pair[1 - flip];
-        }
+        // 3. metaphase I: which homolog pair goes to the first cell; 4.
+        // metaphase II: which sister of each cell goes to its first gamete.
+        let coins = bits.take(rng, 3);
+        let ([a, b], [c, d]) = swap_if(coins & 1 == 0, [a, b], [c, d]);
+        let (a, b) = swap_if(coins >> 1 & 1 == 1, a, b);
+        let (c, d) = swap_if(coins >> 2 & 1 == 1, c, d);
+        *tetrad = [a, b, c, d];
+    }
+    *outer = local;
+}
 
-        for (gamete, &chromatid) in order.iter().enumerate() {
-            let mask = chromatids[chromatid];
-            origins[gamete * chromosomes + c] = mask;
-            let out = &mut alleles[gamete * genes..(gamete + 1) * genes];
-            for (bit, gene) in chromosome.genes.clone().enumerate() {
-                out[gene] = if mask >> bit & 1 == 1 {
-                    maternal[gene]
-                } else {
-                    paternal[gene]
-                };
-            }
+/// `(y, x)` when `swap`, else `(x, y)`.
+fn swap_if<T>(swap: bool, x: T, y: T) -> (T, T) {
+    if swap { (y, x) } else { (x, y) }
+}
+
+/// Writes the alleles of the gamete of `parent` whose masks, chromosome by
+/// chromosome, are `masks` (one allele per gene into `out`).
+pub fn write_gamete(
+    genome: &Genome,
+    parent: &Genotype,
+    masks: impl Iterator<Item = u64>,
+    out: &mut [AlleleId],
+) {
+    let (paternal, maternal) = (parent.paternal(), parent.maternal());
+    for (chromosome, mask) in genome.chromosomes.iter().zip(masks) {
+        let genes = chromosome.genes.clone();
+        let (p, m, o) = (
+            &paternal[genes.clone()],
+            &maternal[genes.clone()],
+            &mut out[genes],
+        );
+        for (bit, ((o, &p), &m)) in o.iter_mut().zip(p).zip(m).enumerate() {
+            *o = if mask >> bit & 1 == 1 { m } else { p };
         }
     }
 }
@@ -81,18 +120,24 @@ pub fn meiosis<R: Rng + ?Sized>(
 /// or its complement yields the same two chromatids). With both pairs
 /// exchanging, every gamete's genes are independent fair draws.
 fn uniform_crossover<R: Rng + ?Sized>(
-    chromatids: &mut [u64; 4],
+    all: u64,
     count: usize,
     rng: &mut R,
     bits: &mut BitSource,
-) {
+) -> [u64; 4] {
     if count < 2 {
-        return;
+        return [0, 0, all, all];
     }
-    let partners = if bits.bit(rng) { [2, 3] } else { [3, 2] };
-    for (sister, partner) in [0, 1].into_iter().zip(partners) {
-        let exchanged = bits.take(rng, count - 1) << 1;
-        exchange(chromatids, sister, partner, exchanged);
+    let straight = bits.bit(rng);
+    // Sister 0 (all clear) and its maternal partner (all set) exchange the
+    // genes under `e0`: they become `e0` and `all ^ e0`. Likewise sister 1.
+    let e0 = bits.take(rng, count - 1) << 1;
+    let e1 = bits.take(rng, count - 1) << 1;
+    let (m0, m1) = (all ^ e0, all ^ e1);
+    if straight {
+        [e0, e1, m0, m1]
+    } else {
+        [e0, e1, m1, m0]
     }
 }
 
@@ -200,20 +245,22 @@ fn portable_exp(x: f64) -> f64 {
 }
 
 /// Hands out random bits from 64-bit draws, so one meiosis of the default
-/// genome costs about one draw for all its coin flips.
+/// genome costs about one draw for all its coin flips. Shared by the two
+/// meioses and the fecundation of a child, so a child costs about two draws.
 #[derive(Default)]
-struct BitSource {
+pub struct BitSource {
     word: u64,
     left: u32,
 }
 
 impl BitSource {
-    fn bit<R: Rng + ?Sized>(&mut self, rng: &mut R) -> bool {
+    /// One random bit.
+    pub fn bit<R: Rng + ?Sized>(&mut self, rng: &mut R) -> bool {
         self.take(rng, 1) == 1
     }
 
     /// `n` random bits, `n <= 63`.
-    fn take<R: Rng + ?Sized>(&mut self, rng: &mut R, n: usize) -> u64 {
+    pub fn take<R: Rng + ?Sized>(&mut self, rng: &mut R, n: usize) -> u64 {
         let n = n as u32;
         if n == 0 {
             return 0;

@@ -86,15 +86,17 @@ impl Genotype {
         }
     }
 
-    /// Overwrites `self` with the fecundation of a sperm and an ovum, reusing
-    /// its storage (the allocation-free path of benchmarks and `cross`).
-    pub fn fecundate_into(&mut self, sperm: Gamete<'_>, ovum: Gamete<'_>) {
-        let n = sperm.alleles.len();
-        self.alleles[..n].copy_from_slice(sperm.alleles);
-        self.alleles[n..].copy_from_slice(ovum.alleles);
-        let c = sperm.origins.len();
-        self.origins[..c].copy_from_slice(sperm.origins);
-        self.origins[c..].copy_from_slice(ovum.origins);
+    /// A genotype of the genome's shape with every allele 0, to be written.
+    pub(crate) fn blank(genome: &Genome) -> Self {
+        Genotype {
+            alleles: vec![0; 2 * genome.len()].into_boxed_slice(),
+            origins: vec![0; 2 * genome.chromosomes.len()].into_boxed_slice(),
+        }
+    }
+
+    /// The alleles and origin masks, to be written.
+    pub(crate) fn parts_mut(&mut self) -> (&mut [AlleleId], &mut [u64]) {
+        (&mut self.alleles, &mut self.origins)
     }
 
     /// Number of genes.

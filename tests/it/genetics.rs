@@ -10,7 +10,7 @@ use std::path::Path;
 
 use kindred::describe::express;
 use kindred::genetics::expression::express_shape;
-use kindred::genetics::family::{CouplePools, fresh_child};
+use kindred::genetics::family::{Conception, child};
 use kindred::genetics::meiosis::{GAMETES_PER_MEIOSIS, meiosis};
 use kindred::genetics::{
     AlleleId, AlleleKind, DominanceMode, GametePool, Genome, Genotype, Homolog, Sex,
@@ -28,17 +28,10 @@ fn fresh(l: &Lineage, father: &str, mother: &str, n: usize, stream: &str) -> Vec
     let family = l.breed();
     let (f, m) = (person(l, father), person(l, mother));
     let mut rng = rng_for(l.seed, &["test", stream]);
-    let mut scratch = [GametePool::new(&l.genome), GametePool::new(&l.genome)];
+    let mut scratch = Conception::new(&l.genome);
+    let parents = (&family.genotypes[f], &family.genotypes[m]);
     (0..n)
-        .map(|_| {
-            fresh_child(
-                &l.genome,
-                &family.genotypes[f],
-                &family.genotypes[m],
-                &mut rng,
-                &mut scratch,
-            )
-        })
+        .map(|_| child(&l.genome, &l.alleles, parents, &mut rng, None, &mut scratch))
         .collect()
 }
 
@@ -265,26 +258,12 @@ fn sex_ratio_is_one_to_one() {
         .count() as u64;
     assert_binomial("males from fresh meioses", males, N as u64, 0.5);
 
-    // From a couple's pools, as the lineage breeds.
+    // As a lineage breeds: each child from its own named stream.
+    let l = lineage_str("tests/lineages/families.toml", &big_families(200, 50, 3));
     let family = l.breed();
-    let (f, m) = (person(&l, "f1_son"), person(&l, "f1_daughter"));
-    let pools = CouplePools::new(
-        &l.genome,
-        l.seed,
-        ("f1_son", &family.genotypes[f]),
-        ("f1_daughter", &family.genotypes[m]),
-        32,
-    );
-    let mut rng = rng_for(1, &["pool sex"]);
-    let males = (0..N)
-        .filter(|_| {
-            pools
-                .child(&l.genome, &l.alleles, &mut rng, None)
-                .sex(&l.genome, &l.alleles)
-                == Sex::Male
-        })
-        .count() as u64;
-    assert_binomial("males from pools", males, N as u64, 0.5);
+    let kids = l.pedigree.couples.iter().flat_map(|c| &c.children);
+    let males = kids.filter(|&&c| family.sexes[c] == Sex::Male).count() as u64;
+    assert_binomial("males of a lineage", males, N as u64, 0.5);
 }
 
 #[test]
@@ -298,26 +277,35 @@ fn mothers_never_pass_y_and_fathers_pass_half_y() {
             &l.pedigree.persons[couple.father].id,
             &l.pedigree.persons[couple.mother].id,
         );
-        for seed in 0..100 {
-            let pools = CouplePools::new(
+        let mut rng = rng_for(1, &["sex alleles", fid, mid]);
+        let (mut sperm, mut eggs) = (GametePool::new(&l.genome), GametePool::new(&l.genome));
+        for _ in 0..2_500 {
+            sperm.clear();
+            eggs.clear();
+            meiosis(
                 &l.genome,
-                seed,
-                (fid, &family.genotypes[couple.father]),
-                (mid, &family.genotypes[couple.mother]),
-                32,
+                &family.genotypes[couple.father],
+                &mut rng,
+                &mut sperm,
             );
-            for i in 0..pools.ova.len() {
+            meiosis(
+                &l.genome,
+                &family.genotypes[couple.mother],
+                &mut rng,
+                &mut eggs,
+            );
+            // Each meiosis of an XY father gives exactly two Y sperm.
+            let y = (0..4)
+                .filter(|&i| l.alleles.is_y(sperm.get(i).alleles[sex_gene]))
+                .count();
+            assert_eq!(y, 2, "{fid}: half the sperm carry Y");
+            for i in 0..4 {
                 assert!(
-                    !l.alleles.is_y(pools.ova.get(i).alleles[sex_gene]),
+                    !l.alleles.is_y(eggs.get(i).alleles[sex_gene]),
                     "{mid} passed Y"
                 );
                 ova += 1;
             }
-            // Each meiosis of an XY father gives exactly two Y sperm.
-            let y = (0..pools.sperm.len())
-                .filter(|&i| l.alleles.is_y(pools.sperm.get(i).alleles[sex_gene]))
-                .count();
-            assert_eq!(2 * y, pools.sperm.len(), "{fid}: half the sperm carry Y");
         }
     }
     assert!(ova >= 10_000, "checked {ova} ova");
@@ -481,16 +469,11 @@ proptest! {
         seed in any::<u64>(),
     ) {
         let mut rng = rng_for(seed, &["prop child"]);
-        let mut scratch = [GametePool::new(&genome), GametePool::new(&genome)];
-        for _ in 0..8 {
-            let child = fresh_child(&genome, &father, &mother, &mut rng, &mut scratch);
-            check_child(&genome, &father, &mother, &child);
-        }
-        let pools = CouplePools::new(&genome, seed, ("f", &father), ("m", &mother), 3);
+        let mut scratch = Conception::new(&genome);
+        // No sex asked: the allele table is not consulted.
         let table = kindred::genetics::AlleleTable::default();
-        for _ in 0..8 {
-            // No sex asked: the allele table is not consulted.
-            let child = pools.child(&genome, &table, &mut rng, None);
+        for _ in 0..16 {
+            let child = child(&genome, &table, (&father, &mother), &mut rng, None, &mut scratch);
             check_child(&genome, &father, &mother, &child);
         }
     }
@@ -640,26 +623,43 @@ fn a_child_asked_to_be_of_a_sex_is_of_that_sex() {
         );
     }
 
-    // Straight from the pools, many draws of each sex, deterministically.
+    // Straight from `child`, many draws of each sex, deterministically, and
+    // the other genes still Mendelian (the redraw picks among the gametes).
     let (f, m) = (person(&l, "f1_son"), person(&l, "f1_daughter"));
-    let pools = CouplePools::new(
-        &l.genome,
-        3,
-        ("f1_son", &family.genotypes[f]),
-        ("f1_daughter", &family.genotypes[m]),
-        1,
-    );
+    let parents = (&family.genotypes[f], &family.genotypes[m]);
+    let mut scratch = Conception::new(&l.genome);
+    let stature = gene(&l, "stature");
     for sex in [Sex::Female, Sex::Male] {
         let mut rng = rng_for(5, &["asked", sex.as_str()]);
         let mut again = rng_for(5, &["asked", sex.as_str()]);
+        let mut tall_from_father = 0;
         for _ in 0..N {
-            let child = pools.child(&l.genome, &l.alleles, &mut rng, Some(sex));
-            assert_eq!(child.sex(&l.genome, &l.alleles), sex);
-            assert_eq!(
-                child,
-                pools.child(&l.genome, &l.alleles, &mut again, Some(sex))
+            let c = child(
+                &l.genome,
+                &l.alleles,
+                parents,
+                &mut rng,
+                Some(sex),
+                &mut scratch,
             );
+            assert_eq!(c.sex(&l.genome, &l.alleles), sex);
+            let d = child(
+                &l.genome,
+                &l.alleles,
+                parents,
+                &mut again,
+                Some(sex),
+                &mut scratch,
+            );
+            assert_eq!(c, d);
+            tall_from_father += u64::from(l.alleles.label(c.paternal()[stature]) == "tall");
         }
+        assert_binomial(
+            &format!("{sex}s with the father's tall allele"),
+            tall_from_father,
+            N as u64,
+            0.5,
+        );
     }
 }
 
@@ -813,4 +813,181 @@ fn weight_range_draws_are_inside_the_range() {
         &many_founders(100, 4, extra),
     ));
     assert_eq!(shape_alleles(&l), again);
+}
+
+// ---------------------------------------------------------------- siblings
+
+/// `families` couples of founders on the default genome, `children` children
+/// each, no sex declared.
+fn big_families(families: usize, children: usize, seed: u64) -> String {
+    let colour = "colour = { skin_1 = [\"A\", \"a\"], skin_2 = [\"B\", \"b\"], eye_1 = [\"E\", \"e\"], eye_2 = [\"F\", \"f\"] }";
+    let mut text = format!("[lineage]\nname = \"families\"\nseed = {seed}\n");
+    for f in 0..families {
+        for (id, sex) in [(format!("dad{f}"), "male"), (format!("mum{f}"), "female")] {
+            text.push_str(&format!(
+                "\n[[founder]]\nid = \"{id}\"\nsex = \"{sex}\"\n{colour}\n"
+            ));
+        }
+        let kids: Vec<String> = (0..children)
+            .map(|c| format!("{{ id = \"kid{f}_{c}\" }}"))
+            .collect();
+        text.push_str(&format!(
+            "\n[[couple]]\nfather = \"dad{f}\"\nmother = \"mum{f}\"\nchildren = [{}]\n",
+            kids.join(", ")
+        ));
+    }
+    text
+}
+
+/// Bit `g` set when gene `g` came from that parent's maternal homolog.
+fn origin_bits(genome: &Genome, child: &Genotype, side: Homolog) -> u64 {
+    (0..genome.len())
+        .filter(|&g| child.origin(genome, g, side) == Homolog::Maternal)
+        .fold(0, |bits, g| bits | 1 << g)
+}
+
+/// The upper 0.001 quantile of chi-square with `df` degrees of freedom
+/// (Wilson–Hilferty; within 0.1% of the table for df >= 100).
+fn chi2_critical_large(df: f64) -> f64 {
+    let z = 3.090_232; // the standard normal's upper 0.001 quantile
+    let k = 2.0 / (9.0 * df);
+    df * (1.0 - k + z * k.sqrt()).powi(3)
+}
+
+/// The smallest `k` with `P(X > k) <= 0.001` for `X ~ Poisson(mean)`.
+fn poisson_critical(mean: f64) -> u64 {
+    let (mut k, mut term) = (0u64, (-mean).exp());
+    let mut cdf = term;
+    while 1.0 - cdf > 0.001 {
+        k += 1;
+        term *= mean / k as f64;
+        cdf += term;
+    }
+    k
+}
+
+/// Siblings share alleles as Mendel says whatever their sexes: each child's
+/// gametes are its own, so brothers, sisters and brother–sister pairs share
+/// half their alleles from each parent (identity by descent), no two
+/// siblings get the same gamete but by chance, and a family's children
+/// recombine unlinked loci as independent children would.
+#[test]
+fn siblings_are_mendelian_whatever_their_sexes() {
+    let (families, children) = (400, 50);
+    let l = lineage_str(
+        "tests/lineages/families.toml",
+        &big_families(families, children, 11),
+    );
+    let genome = &l.genome;
+    let family = l.breed();
+    let autosomal: u64 = (0..genome.len())
+        .filter(|&g| g != genome.sex_gene)
+        .fold(0, |bits, g| bits | 1 << g);
+    let autosomes = u64::from(autosomal.count_ones());
+    // One autosomal gene per chromosome, paired across chromosomes (unlinked,
+    // and disjoint pairs so their recombinations are independent).
+    let firsts: Vec<usize> = genome
+        .chromosomes
+        .iter()
+        .map(|c| {
+            c.genes
+                .clone()
+                .find(|&g| g != genome.sex_gene)
+                .expect("an autosomal gene")
+        })
+        .collect();
+    let unlinked: Vec<(usize, usize)> = firsts.chunks_exact(2).map(|p| (p[0], p[1])).collect();
+    assert_eq!(unlinked.len(), 3);
+
+    // [side][same sex, brother-sister] -> (shared genes, genes compared)
+    let mut ibd = [[(0u64, 0u64); 2]; 2];
+    let mut identical_sperm = 0u64;
+    let mut pairs = 0u64;
+    let mut dispersion = 0.0;
+    let mut cells = 0u64;
+    for couple in &l.pedigree.couples {
+        let kids: Vec<(Sex, [u64; 2])> = couple
+            .children
+            .iter()
+            .map(|&c| {
+                let g = &family.genotypes[c];
+                (
+                    family.sexes[c],
+                    [
+                        origin_bits(genome, g, Homolog::Paternal),
+                        origin_bits(genome, g, Homolog::Maternal),
+                    ],
+                )
+            })
+            .collect();
+        assert_eq!(kids.len(), children);
+        for (i, (sex_a, a)) in kids.iter().enumerate() {
+            for (sex_b, b) in &kids[i + 1..] {
+                let class = usize::from(sex_a != sex_b);
+                for side in 0..2 {
+                    let shared = !(a[side] ^ b[side]) & autosomal;
+                    ibd[side][class].0 += u64::from(shared.count_ones());
+                    ibd[side][class].1 += autosomes;
+                }
+                identical_sperm += u64::from(a[0] == b[0]);
+                pairs += 1;
+            }
+        }
+        // Recombinants between unlinked loci among the family's gametes:
+        // binomial(n, 1/2) if children are independent.
+        for side in 0..2 {
+            for &(x, y) in &unlinked {
+                let r = kids
+                    .iter()
+                    .filter(|(_, bits)| (bits[side] >> x ^ bits[side] >> y) & 1 == 1)
+                    .count() as f64;
+                let n = children as f64;
+                dispersion += (r - n / 2.0).powi(2) / (n / 4.0);
+                cells += 1;
+            }
+        }
+    }
+
+    // The figures, for reports (`--nocapture`).
+    for (side, name) in ["paternal", "maternal"].into_iter().enumerate() {
+        for (class, pair) in ["same-sex", "brother-sister"].into_iter().enumerate() {
+            let (shared, compared) = ibd[side][class];
+            let se = (0.25 / compared as f64).sqrt();
+            let ratio = shared as f64 / compared as f64;
+            eprintln!(
+                "{name} IBD, {pair}: {ratio:.4} (z {:+.1})",
+                (ratio - 0.5) / se
+            );
+        }
+    }
+    eprintln!(
+        "identical sperm: {identical_sperm} of {pairs} pairs; unlinked recombination dispersion {:.3}x",
+        dispersion / cells as f64
+    );
+    for (side, name) in ["paternal", "maternal"].into_iter().enumerate() {
+        for (class, pair) in ["same-sex", "brother-sister"].into_iter().enumerate() {
+            let (shared, compared) = ibd[side][class];
+            assert!(compared > 1_000_000, "{name} {pair}: {compared} genes");
+            assert_binomial(
+                &format!("{name} IBD of {pair} siblings"),
+                shared,
+                compared,
+                0.5,
+            );
+        }
+    }
+    // Two independent sperm of a founder father agree at all 23 genes with
+    // probability 2^-23.
+    let limit = poisson_critical(pairs as f64 / f64::from(1u32 << genome.len()));
+    assert!(
+        identical_sperm <= limit,
+        "{identical_sperm} of {pairs} sibling pairs got the same sperm (chance: <= {limit})"
+    );
+    let critical = chi2_critical_large(cells as f64);
+    assert!(
+        dispersion < critical,
+        "recombination between unlinked loci overdispersed within families: \
+         chi-square {dispersion:.1} >= {critical:.1} (df {cells}, {:.2}x)",
+        dispersion / cells as f64
+    );
 }
