@@ -8,8 +8,8 @@
 
 use serde_json::{Map, Value, json};
 
-use crate::genetics::expression::{Phenotype, ShapeExpression, phenotype};
-use crate::genetics::{GeneKind, Genotype, Homolog};
+use crate::genetics::expression::{ColourPhenotype, Phenotype, ShapeExpression, phenotype};
+use crate::genetics::{AlleleId, GeneKind, Genotype, Homolog};
 use crate::lineage::Lineage;
 
 /// `{gene: [paternal, maternal]}`.
@@ -43,24 +43,31 @@ pub fn express(lineage: &Lineage, genotype: &Genotype) -> Phenotype {
 pub fn phenotype_json(lineage: &Lineage, phenotype: &Phenotype) -> Map<String, Value> {
     let mut out = Map::new();
     for (g, expression) in &phenotype.shapes {
-        let weights: Map<String, Value> = expression
-            .by_allele()
-            .into_iter()
-            .filter(|&(_, w)| w > 0.0)
-            .map(|(a, w)| (lineage.alleles.label(a).to_string(), json!(round(w))))
-            .collect();
         out.insert(
             lineage.genome.genes[*g].name.clone(),
-            Value::Object(weights),
+            shape_json(lineage, expression),
         );
     }
     for (t, colour) in lineage.genome.traits.iter().zip(&phenotype.colours) {
-        out.insert(
-            t.name.clone(),
-            json!({"dominant_alleles": colour.dominant_alleles, "color": colour.hex()}),
-        );
+        out.insert(t.name.clone(), colour_json(colour));
     }
     out
+}
+
+/// A shape gene's phenotype: `{allele: weight}` of its expressed alleles.
+pub fn shape_json(lineage: &Lineage, expression: &ShapeExpression) -> Value {
+    expression
+        .by_allele()
+        .into_iter()
+        .filter(|&(_, w)| w > 0.0)
+        .map(|(a, w)| (lineage.alleles.label(a).to_string(), json!(round(w))))
+        .collect::<Map<String, Value>>()
+        .into()
+}
+
+/// A colour trait's phenotype: `{dominant_alleles, color}`.
+pub fn colour_json(colour: &ColourPhenotype) -> Value {
+    json!({"dominant_alleles": colour.dominant_alleles, "color": colour.hex()})
 }
 
 /// Rounds a weight to 6 decimals so that outputs are stable and readable.
@@ -70,7 +77,11 @@ fn round(w: f64) -> f64 {
 
 /// An unordered genotype key for tables: `Aa`, `XY`, `ama/kofi`.
 pub fn genotype_key(lineage: &Lineage, gene: usize, genotype: &Genotype) -> String {
-    let [p, m] = genotype.pair(gene);
+    pair_key(lineage, gene, genotype.pair(gene))
+}
+
+/// [`genotype_key`] of a `[paternal, maternal]` pair.
+pub fn pair_key(lineage: &Lineage, gene: usize, [p, m]: [AlleleId; 2]) -> String {
     let (a, b) = (lineage.alleles.label(p), lineage.alleles.label(m));
     match &lineage.genome.genes[gene].kind {
         GeneKind::Colour { .. } => {

@@ -104,6 +104,12 @@ pub fn express_colour(
         .flat_map(|&g| genotype.pair(g))
         .map(|id| u32::from(alleles.is_dominant(id)))
         .sum();
+    colour_of(colour, dominant_alleles)
+}
+
+/// The phenotype of a colour trait with `dominant_alleles` dominant alleles
+/// over its genes (at most twice its genes).
+pub fn colour_of(colour: &ColourTrait, dominant_alleles: u32) -> ColourPhenotype {
     let index = match colour.rule {
         ColourRule::Additive => dominant_alleles as usize,
         ColourRule::AnyDominant => usize::from(dominant_alleles > 0),

@@ -3,7 +3,7 @@
 //! The binary runs in the repository root with relative paths, so outputs
 //! hold no machine-specific paths. `KINDRED_BLESS=1` rewrites the goldens.
 
-use crate::support::{golden, kindred};
+use crate::support::{golden, kindred, kindred_command};
 
 /// Runs a command that must succeed and compares its stdout with a golden.
 fn good(name: &str, args: &[&str]) -> String {
@@ -77,6 +77,85 @@ fn cross_json_is_one_object_per_child_and_deterministic() {
     let mut big = args.to_vec();
     big[7] = "2000";
     assert_eq!(kindred(&big).stdout, kindred(&big).stdout);
+}
+
+/// `kindred cross` on the Mendel lineage with `threads` rayon threads.
+fn cross_with_threads(threads: &str, extra: &[&str]) -> Vec<u8> {
+    let output = kindred_command()
+        .args([
+            "cross",
+            MENDEL,
+            "--father",
+            "f1_son",
+            "--mother",
+            "f1_daughter",
+        ])
+        .args(extra)
+        .env("RAYON_NUM_THREADS", threads)
+        .output()
+        .expect("kindred runs");
+    assert!(output.status.success(), "{output:?}");
+    output.stdout
+}
+
+#[test]
+fn cross_does_not_depend_on_the_number_of_threads() {
+    // More chunks than one batch of JSON lines, and a last partial chunk.
+    for extra in [&["--count", "200001"][..], &["--count", "40961", "--json"]] {
+        let one = cross_with_threads("1", extra);
+        assert!(!one.is_empty());
+        assert_eq!(one, cross_with_threads("3", extra), "{extra:?}");
+    }
+    // The table counts the very children the JSON lines describe.
+    let lines =
+        String::from_utf8(cross_with_threads("2", &["--count", "3000", "--json"])).expect("UTF-8");
+    let males = lines
+        .lines()
+        .filter(|l| l.starts_with("{\"sex\":\"male\""))
+        .count();
+    let table = String::from_utf8(cross_with_threads("2", &["--count", "3000"])).expect("UTF-8");
+    let row = table
+        .lines()
+        .find(|l| l.trim_start().starts_with("male "))
+        .expect("a male row");
+    assert_eq!(
+        row.split_whitespace().nth(1),
+        Some(males.to_string().as_str())
+    );
+}
+
+#[test]
+fn cross_into_a_closed_pipe_ends_quietly() {
+    use std::io::Read;
+    use std::process::Stdio;
+    for json in [true, false] {
+        let mut command = kindred_command();
+        command.args([
+            "cross",
+            MENDEL,
+            "--father",
+            "f1_son",
+            "--mother",
+            "f1_daughter",
+        ]);
+        command.args(["--count", "5000000"]);
+        if json {
+            command.arg("--json");
+        }
+        let mut child = command
+            .stdout(Stdio::piped())
+            .stderr(Stdio::piped())
+            .spawn()
+            .expect("kindred starts");
+        // Read a little, then close the pipe, as `| head` does.
+        let mut stdout = child.stdout.take().expect("piped");
+        let mut first = [0u8; 64];
+        stdout.read_exact(&mut first).expect("some output");
+        drop(stdout);
+        let output = child.wait_with_output().expect("kindred ends");
+        assert_eq!(output.status.code(), Some(0), "json {json}: {output:?}");
+        assert_eq!(String::from_utf8_lossy(&output.stderr), "", "json {json}");
+    }
 }
 
 #[test]
