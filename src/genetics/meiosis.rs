@@ -60,6 +60,7 @@ pub fn meiosis_masks<R: Rng + ?Sized>(
     outer: &mut BitSource,
     tetrads: &mut [Tetrad],
 ) {
+    debug_assert_eq!(tetrads.len(), genome.chromosomes.len());
     // A local copy can stay in registers between refills.
     let mut local = std::mem::take(outer);
     let bits = &mut local;
@@ -67,18 +68,33 @@ pub fn meiosis_masks<R: Rng + ?Sized>(
         let count = chromosome.genes.len();
         let all = low_bits(count);
         // 1. duplication and 2. crossover: chromatids 0, 1 the paternal
-        // sisters, 2, 3 the maternal ones.
-        let [a, b, c, d] = match genome.crossover {
-            CrossoverModel::Uniform => uniform_crossover(all, count, rng, bits),
+        // sisters, 2, 3 the maternal ones; then three coins for metaphase.
+        let free = low_bits(count.saturating_sub(1));
+        let ([a, b, c, d], coins) = match genome.crossover {
+            // The usual case in one draw: the partners' coin, the two
+            // exchanges' n - 1 bits each, the three coins.
+            CrossoverModel::Uniform if count <= 30 => {
+                let width = 2 * count.max(1) - 1;
+                let draw = bits.take(rng, width + 3);
+                let (e0, e1) = (draw >> 1 & free, draw >> count & free);
+                let chromatids = uniform_crossover(all, count, draw & 1 == 1, e0, e1);
+                (chromatids, draw >> width)
+            }
+            CrossoverModel::Uniform => {
+                let straight = bits.bit(rng);
+                let e0 = bits.take(rng, count - 1);
+                let e1 = bits.take(rng, count - 1);
+                let chromatids = uniform_crossover(all, count, straight, e0, e1);
+                (chromatids, bits.take(rng, 3))
+            }
             CrossoverModel::Map => {
                 let mut chromatids = [0, 0, all, all];
                 map_crossover(&mut chromatids, genome, chromosome, rng, bits);
-                chromatids
+                (chromatids, bits.take(rng, 3))
             }
         };
         // 3. metaphase I: which homolog pair goes to the first cell; 4.
         // metaphase II: which sister of each cell goes to its first gamete.
-        let coins = bits.take(rng, 3);
         let ([a, b], [c, d]) = swap_if(coins & 1 == 0, [a, b], [c, d]);
         let (a, b) = swap_if(coins >> 1 & 1 == 1, a, b);
         let (c, d) = swap_if(coins >> 2 & 1 == 1, c, d);
@@ -109,7 +125,10 @@ pub fn write_gamete(
             &mut out[genes],
         );
         for (bit, ((o, &p), &m)) in o.iter_mut().zip(p).zip(m).enumerate() {
-            *o = if mask >> bit & 1 == 1 { m } else { p };
+            // Branch-free: the bits are coin flips, on which a branch would
+            // mispredict half the time.
+            let maternal = ((mask >> bit) as AlleleId & 1).wrapping_neg();
+            *o = p ^ ((p ^ m) & maternal);
         }
     }
 }
@@ -119,20 +138,16 @@ pub fn write_gamete(
 /// one of the `2^(n-1)` distinct subsets (gene 0 stays, since exchanging a set
 /// or its complement yields the same two chromatids). With both pairs
 /// exchanging, every gamete's genes are independent fair draws.
-fn uniform_crossover<R: Rng + ?Sized>(
-    all: u64,
-    count: usize,
-    rng: &mut R,
-    bits: &mut BitSource,
-) -> [u64; 4] {
+///
+/// `straight` pairs sister 0 with 2 (else with 3); `e0` and `e1` are the
+/// `n - 1` exchanged bits of sisters 0 and 1 above gene 0.
+fn uniform_crossover(all: u64, count: usize, straight: bool, e0: u64, e1: u64) -> [u64; 4] {
     if count < 2 {
         return [0, 0, all, all];
     }
-    let straight = bits.bit(rng);
     // Sister 0 (all clear) and its maternal partner (all set) exchange the
     // genes under `e0`: they become `e0` and `all ^ e0`. Likewise sister 1.
-    let e0 = bits.take(rng, count - 1) << 1;
-    let e1 = bits.take(rng, count - 1) << 1;
+    let (e0, e1) = (e0 << 1, e1 << 1);
     let (m0, m1) = (all ^ e0, all ^ e1);
     if straight {
         [e0, e1, m0, m1]
