@@ -569,21 +569,28 @@ def build(bpy, ns):
         pass
     scene.world = world
 
-    r = scene.render
-    r.resolution_x, r.resolution_y = W, H
-    r.resolution_percentage = 100
-    r.film_transparent = False
-    r.dither_intensity = 0.0  # a plain background, no noise
-    r.image_settings.file_format = "PNG"
-    r.image_settings.color_mode = "RGB"
-    try:
-        scene.view_settings.view_transform = "Standard"
-    except Exception:
-        pass
+    still_settings(scene, W, H, transparent=False)
     shading = scene.display.shading
     shading.light = "STUDIO"
     shading.color_type = "MATERIAL"
     return m, people
+
+
+def still_settings(scene, width, height, transparent):
+    """A W x H PNG, 8-bit, plain colours (no dither, Standard view transform);
+    RGBA on a transparent film, or RGB."""
+    r = scene.render
+    r.resolution_x, r.resolution_y = width, height
+    r.resolution_percentage = 100
+    r.film_transparent = transparent
+    r.dither_intensity = 0.0  # a plain background, no noise
+    r.image_settings.file_format = "PNG"
+    r.image_settings.color_mode = "RGBA" if transparent else "RGB"
+    r.image_settings.color_depth = "8"
+    try:
+        scene.view_settings.view_transform = "Standard"
+    except Exception:
+        pass
 
 
 def set_engine(bpy, scene, engine, samples):
@@ -777,18 +784,7 @@ def portrait_scene(bpy, ns):
     """A scene of its own for the head tiles: camera, key and fill light
     (following the camera), grey world, transparent film."""
     s = bpy.data.scenes.new("kindred portraits")
-    r = s.render
-    r.resolution_x = r.resolution_y = ns.tile
-    r.resolution_percentage = 100
-    r.film_transparent = True
-    r.dither_intensity = 0.0
-    r.image_settings.file_format = "PNG"
-    r.image_settings.color_mode = "RGBA"
-    r.image_settings.color_depth = "8"
-    try:
-        s.view_settings.view_transform = "Standard"
-    except Exception:
-        pass
+    still_settings(s, ns.tile, ns.tile, transparent=True)
     cam = bpy.data.objects.new("Portrait Camera", bpy.data.cameras.new("Portrait Camera"))
     s.collection.objects.link(cam)
     s.camera = cam
@@ -1009,17 +1005,7 @@ class Portraits:
         s = bpy.data.scenes.new("kindred portrait " + name)
         made = []
         try:
-            r = s.render
-            r.resolution_x, r.resolution_y = W, H
-            r.resolution_percentage = 100
-            r.film_transparent = True
-            r.dither_intensity = 0.0
-            r.image_settings.file_format = "PNG"
-            r.image_settings.color_mode = "RGBA"
-            try:
-                s.view_settings.view_transform = "Standard"
-            except Exception:
-                pass
+            still_settings(s, W, H, transparent=True)
             set_engine(bpy, s, "workbench", 1)
             s.display.shading.light = "FLAT"
             s.display.shading.color_type = "MATERIAL"

@@ -259,14 +259,7 @@ fn synthetic(mesh_table: &str) -> Synthetic {
         grid_founder(&base, Sex::Female, 3),
         grid_founder(&base, Sex::Female, 4),
     ];
-    let sexes = [Sex::Male, Sex::Male, Sex::Female, Sex::Female];
-    let inputs = ModelInputs {
-        founders: &founders,
-        sexes: &sexes,
-        female_average: None,
-        male_average: None,
-    };
-    let model = Model::build(&l, &inputs).unwrap_or_else(|p| panic!("model: {p:?}"));
+    let model = synthetic_model(&l, &founders);
     let female_average = mean(&[&founders[2], &founders[3]]);
     let male_average = mean(&[&founders[0], &founders[1]]);
     Synthetic {
@@ -276,6 +269,18 @@ fn synthetic(mesh_table: &str) -> Synthetic {
         female_average,
         male_average,
     }
+}
+
+/// The model of the synthetic lineage on founders m1, m2, f1, f2.
+fn synthetic_model(l: &Lineage, founders: &[MeshFile]) -> Model {
+    let sexes = [Sex::Male, Sex::Male, Sex::Female, Sex::Female];
+    let inputs = ModelInputs {
+        founders,
+        sexes: &sexes,
+        female_average: None,
+        male_average: None,
+    };
+    Model::build(l, &inputs).unwrap_or_else(|p| panic!("model: {p:?}"))
 }
 
 /// The expressed mesh of a bred child of the synthetic lineage.
@@ -310,14 +315,7 @@ fn moved(mesh: &MeshFile, turn: f32, scale: f32, shift: Vec3) -> MeshFile {
 fn synthetic_with_moved_father(s: &Synthetic, turn: f32, scale: f32, shift: Vec3) -> Model {
     let mut founders = s.founders.clone();
     founders[0] = moved(&founders[0], turn, scale, shift);
-    let sexes = [Sex::Male, Sex::Male, Sex::Female, Sex::Female];
-    let inputs = ModelInputs {
-        founders: &founders,
-        sexes: &sexes,
-        female_average: None,
-        male_average: None,
-    };
-    Model::build(&s.lineage, &inputs).unwrap_or_else(|p| panic!("model: {p:?}"))
+    synthetic_model(&s.lineage, &founders)
 }
 
 #[test]
