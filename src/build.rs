@@ -18,6 +18,7 @@ use glam::Vec3;
 use rayon::prelude::*;
 use serde_json::{Value, json};
 
+use crate::claim::Claim;
 use crate::describe::{express, genotype_json, phenotype_json};
 use crate::error::{Error, Problem, Result};
 use crate::genetics::expression::Phenotype;
@@ -244,13 +245,27 @@ struct Details {
     colours: Vec<(usize, [f32; 4])>,
 }
 
-/// Builds the output folder of a lineage.
+/// Claims `options.out` (ownership and lock, see [`crate::claim`]) and
+/// builds the output folder of a lineage into it.
 pub fn build(lineage: &Lineage, model: &Model, options: &BuildOptions) -> Result<BuildReport> {
+    let claim = Claim::take(&options.out, lineage, &mut |m| eprintln!("{m}"))?;
+    build_claimed(lineage, model, &claim, options)
+}
+
+/// Builds the output folder of a lineage into an output folder already
+/// claimed (callers claim first, so that a refused folder or a wait happens
+/// before the meshes are read).
+pub fn build_claimed(
+    lineage: &Lineage,
+    model: &Model,
+    claim: &Claim,
+    options: &BuildOptions,
+) -> Result<BuildReport> {
     let started = Instant::now();
     let family = lineage.breed();
     let positions = layout(&lineage.pedigree);
-    let staging = Staging::begin(&options.out)?;
-    let previous = previous_fingerprints(&options.out);
+    let staging = Staging::begin(claim)?;
+    let previous = previous_fingerprints(claim.target());
 
     let global = model_fingerprint(lineage, model);
     let founder_prints: Vec<u64> = lineage

@@ -9,13 +9,15 @@
 //! - [`config`]: TOML files in, a validated [`lineage::Lineage`] out;
 //! - [`mesh`]: founder GLBs, regions, expression, GLB writing;
 //! - [`layout`]: the family-tree layout;
-//! - [`build`] and [`output`]: the pipeline and its atomic output folder;
+//! - [`build`], [`claim`] and [`output`]: the pipeline, the ownership and
+//!   lock of its output folder, and its atomic swap;
 //! - [`describe`]: how genotypes and phenotypes are named in outputs;
 //! - [`commands`]: the subcommands over validated options;
 //! - [`watch`]: the drop-folder daemon.
 
 pub mod blender;
 pub mod build;
+pub mod claim;
 pub mod commands;
 pub mod config;
 pub mod describe;
@@ -25,6 +27,7 @@ pub mod layout;
 pub mod lineage;
 pub mod mesh;
 pub mod output;
+pub mod paths;
 pub mod seed;
 pub mod watch;
 

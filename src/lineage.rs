@@ -161,4 +161,23 @@ impl Lineage {
     pub fn person(&self, id: &str) -> Option<usize> {
         self.pedigree.find(id)
     }
+
+    /// The files the lineage names besides its own file: genome, regions,
+    /// founder and average meshes, weight maps.
+    pub fn inputs(&self) -> Vec<PathBuf> {
+        let mut out: Vec<PathBuf> = self.sources.clone();
+        out.extend(self.meshes.iter().flatten().map(|f| f.path.clone()));
+        out.extend(
+            [&self.mesh.female_average, &self.mesh.male_average]
+                .into_iter()
+                .flatten()
+                .map(|f| f.path.clone()),
+        );
+        for r in &self.mesh.regions {
+            if let RegionSource::Weights(f) = &r.source {
+                out.push(f.path.clone());
+            }
+        }
+        out
+    }
 }

@@ -4,6 +4,8 @@
 //! in with one `renameat2(RENAME_EXCHANGE)`: readers see the old folder or the
 //! new one, never a mix, and a build that fails or is killed leaves the old
 //! one as it was (the stale staging folder is removed by the next build).
+//! Which folders may be replaced, and the lock that makes builds of one
+//! folder take turns, are [`crate::claim`]'s.
 //! Files whose inputs did not change are hard-linked from the old folder, so
 //! they keep their bytes and modification time.
 //!
@@ -20,87 +22,55 @@ use std::fs;
 use std::io::Write;
 use std::path::{Path, PathBuf};
 
+use crate::claim::{Claim, MARKER, marker, sibling};
 use crate::error::{Error, Result};
 
-/// Name of the manifest, the mark of a kindred output folder.
+/// Name of the manifest.
 pub const MANIFEST: &str = "manifest.json";
 /// Name of the build-state file (fingerprints for incremental builds).
 pub const STATE: &str = ".kindred-state.json";
 
-/// A staging folder that becomes `target` on [`Staging::commit`].
+/// A staging folder that becomes the claimed target on [`Staging::commit`].
 pub struct Staging {
     dir: PathBuf,
     target: PathBuf,
     committed: bool,
 }
 
-/// `<parent>/.<name>.<suffix>`: hidden siblings of the target.
-fn sibling(target: &Path, suffix: &str) -> PathBuf {
-    let name = target
-        .file_name()
-        .map(|n| n.to_string_lossy().into_owned())
-        .unwrap_or_else(|| "out".into());
-    target.with_file_name(format!(".{name}.{suffix}"))
-}
-
-/// The staging folder used for `target` (exposed so tools can ignore it).
+/// The staging folder of this process for `target` (unique per process, so
+/// that even builds that do not share the lock never write into one folder).
 pub fn staging_dir(target: &Path) -> PathBuf {
-    sibling(target, "kindred-staging")
+    sibling(target, &format!("kindred-staging.{}", std::process::id()))
 }
 
-/// Whether a path is one of kindred's staging or swap folders.
+/// Whether a path is one of kindred's staging, swap or lock files.
 pub fn is_scratch(path: &Path) -> bool {
     path.file_name().and_then(|n| n.to_str()).is_some_and(|n| {
-        n.starts_with('.') && (n.ends_with(".kindred-staging") || n.ends_with(".kindred-old"))
+        n.starts_with('.')
+            && (n.contains(".kindred-staging")
+                || n.ends_with(".kindred-old")
+                || n.ends_with(".kindred-lock"))
     })
 }
 
 impl Staging {
-    /// Prepares a staging folder for `target`. Refuses a `target` that exists
-    /// and is neither empty nor a kindred output, so nothing of the user's is
-    /// ever replaced.
-    pub fn begin(target: &Path) -> Result<Self> {
-        // A swap by two renames that was interrupted between them left the
-        // previous output aside and no target: put it back first.
-        let aside = sibling(target, "kindred-old");
-        if !target.exists() && aside.join(MANIFEST).is_file() {
-            fs::rename(&aside, target)
-                .map_err(|e| Error::io("restore the previous output", &aside, e))?;
-        }
-        if target.exists() {
-            if !target.is_dir() {
-                return Err(Error::Usage(format!(
-                    "the output {} exists and is not a folder; choose another --out",
-                    target.display()
-                )));
-            }
-            let empty = fs::read_dir(target)
-                .map_err(|e| Error::io("read", target, e))?
-                .next()
-                .is_none();
-            if !empty && !target.join(MANIFEST).is_file() {
-                return Err(Error::Usage(format!(
-                    "the output folder {} is not empty and holds no kindred manifest.json; kindred will not replace it (choose another --out)",
-                    target.display()
-                )));
-            }
-        }
-        if let Some(parent) = target.parent().filter(|p| !p.as_os_str().is_empty()) {
-            fs::create_dir_all(parent).map_err(|e| Error::io("create", parent, e))?;
-        }
+    /// Prepares a staging folder for a claimed output folder (which holds
+    /// the lock and has checked that the folder is kindred's to replace),
+    /// with the ownership marker in it.
+    pub fn begin(claim: &Claim) -> Result<Self> {
+        let target = claim.target();
         let dir = staging_dir(target);
-        for stale in [&dir, &aside] {
-            if stale.exists() {
-                fs::remove_dir_all(stale)
-                    .map_err(|e| Error::io("remove the stale folder", stale, e))?;
-            }
+        if dir.exists() {
+            fs::remove_dir_all(&dir).map_err(|e| Error::io("remove the stale folder", &dir, e))?;
         }
         fs::create_dir_all(dir.join("individuals")).map_err(|e| Error::io("create", &dir, e))?;
-        Ok(Staging {
+        let staging = Staging {
             dir,
             target: target.to_path_buf(),
             committed: false,
-        })
+        };
+        staging.write(MARKER, marker(claim.lineage()).as_bytes())?;
+        Ok(staging)
     }
 
     /// The staging folder.
@@ -203,13 +173,22 @@ pub fn write_atomic(path: &Path, bytes: &[u8]) -> Result<()> {
 mod tests {
     use super::*;
 
+    fn lineage(dir: &Path) -> crate::lineage::Lineage {
+        let text = "[lineage]\nname = \"l\"\nseed = 1\n[[founder]]\nid = \"a\"\nsex = \"male\"\ncolour = { skin_1 = [\"A\", \"a\"], skin_2 = [\"B\", \"b\"], eye_1 = [\"E\", \"e\"], eye_2 = [\"F\", \"f\"] }\n";
+        crate::config::load_str(&dir.join("l.toml"), text).expect("lineage")
+    }
+
+    fn claim(target: &Path, dir: &Path) -> Result<Claim> {
+        Claim::take(target, &lineage(dir), &mut |_| {})
+    }
+
     #[test]
     fn refuses_to_replace_a_folder_that_is_not_an_output() {
         let dir = tempfile::tempdir().expect("temp dir");
         let target = dir.path().join("art");
         fs::create_dir_all(&target).expect("mkdir");
         fs::write(target.join("sculpt.blend"), b"precious").expect("write");
-        let err = Staging::begin(&target).err().expect("refused");
+        let err = claim(&target, dir.path()).err().expect("refused");
         assert!(err.to_string().contains("not empty"), "{err}");
         assert_eq!(
             fs::read(target.join("sculpt.blend")).expect("kept"),
@@ -221,18 +200,23 @@ mod tests {
     fn commit_swaps_and_an_interrupted_fallback_swap_is_undone() {
         let dir = tempfile::tempdir().expect("temp dir");
         let target = dir.path().join("out");
-        let first = Staging::begin(&target).expect("begin");
-        first.write(MANIFEST, b"one").expect("write");
-        first.commit().expect("commit");
-        let second = Staging::begin(&target).expect("begin");
-        second.write(MANIFEST, b"two").expect("write");
-        second.commit().expect("commit");
+        let write = |bytes: &[u8]| {
+            let c = claim(&target, dir.path()).expect("claim");
+            let s = Staging::begin(&c).expect("begin");
+            s.write(MANIFEST, bytes).expect("write");
+            s.commit().expect("commit");
+        };
+        write(b"one");
+        write(b"two");
+        let target = fs::canonicalize(&target).expect("exists");
         assert_eq!(fs::read(target.join(MANIFEST)).expect("read"), b"two");
+        assert!(target.join(MARKER).is_file(), "the marker is written");
         assert!(!staging_dir(&target).exists());
 
         // As if killed between the two renames of the fallback swap.
         fs::rename(&target, sibling(&target, "kindred-old")).expect("move aside");
-        let third = Staging::begin(&target).expect("begin restores");
+        let c = claim(&target, dir.path()).expect("claim restores");
+        let third = Staging::begin(&c).expect("begin");
         assert_eq!(fs::read(target.join(MANIFEST)).expect("restored"), b"two");
         drop(third);
         assert!(

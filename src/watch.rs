@@ -53,7 +53,7 @@
 //! inputs; `--tree` runs Blender in the daemon's thread (builds wait for it).
 
 use std::collections::{BTreeMap, BTreeSet};
-use std::path::{Component, Path, PathBuf};
+use std::path::{Path, PathBuf};
 use std::sync::atomic::{AtomicBool, Ordering};
 use std::sync::mpsc;
 use std::time::{Duration, Instant, SystemTime};
@@ -65,14 +65,17 @@ use notify_debouncer_full::{
 use serde_json::{Value, json};
 
 use crate::build::{
-    Assets, BuildOptions, BuildReport, MeshProblem, build, load_assets_with, mesh_error, model,
+    Assets, BuildOptions, BuildReport, MeshProblem, build_claimed, load_assets_with, mesh_error,
+    model,
 };
+use crate::claim::Claim;
 use crate::config;
 use crate::error::{Error, Result};
-use crate::lineage::{Lineage, RegionSource};
+use crate::lineage::Lineage;
 use crate::mesh::MeshFile;
 use crate::mesh::glb;
 use crate::output::{is_scratch, write_atomic};
+use crate::paths::absolute;
 
 /// Default debounce delay: a burst of events ends after this much quiet.
 pub const DEFAULT_DEBOUNCE: Duration = Duration::from_millis(50);
@@ -498,7 +501,7 @@ impl<'a> Daemon<'a> {
         let loaded = config::load_with(&display, &confined);
         let mut deps: BTreeSet<PathBuf> = BTreeSet::from([file.to_path_buf()]);
         match &loaded {
-            Ok(lineage) => deps.extend(lineage_inputs(lineage)),
+            Ok(lineage) => deps.extend(lineage.inputs()),
             // Read what it names from the raw TOML so that fixing any of
             // them retries; unreadable TOML: keep what it named last time.
             Err(_) => match raw_inputs(&display) {
@@ -604,6 +607,16 @@ impl<'a> Daemon<'a> {
     /// Loads the meshes and builds; waits for files still being written.
     fn build_lineage(&self, lineage: &Lineage, deps: &BTreeSet<PathBuf>) -> Outcome {
         let name = lineage.name.clone();
+        let options = BuildOptions {
+            out: self.out.join(&lineage.name),
+            jobs: self.options.jobs,
+            progress: false,
+        };
+        // The same lock as `kindred run`: a manual run of this output waits.
+        let claim = match Claim::take(&options.out, lineage, &mut |m| log(&format!("{name}: {m}"))) {
+            Ok(c) => c,
+            Err(e) => return Outcome::Failed(e, Some(name)),
+        };
         let assets = match self.load_assets(lineage) {
             Ok(a) => a,
             Err(problems) => {
@@ -624,17 +637,8 @@ impl<'a> Daemon<'a> {
                 return Outcome::Failed(mesh_error(problems), Some(name));
             }
         };
-        let built = model(lineage, &assets).and_then(|model| {
-            build(
-                lineage,
-                &model,
-                &BuildOptions {
-                    out: self.out.join(&lineage.name),
-                    jobs: self.options.jobs,
-                    progress: false,
-                },
-            )
-        });
+        let built = model(lineage, &assets)
+            .and_then(|model| build_claimed(lineage, &model, &claim, &options));
         match built {
             Ok(report) => Outcome::Ok(report, name),
             Err(e) => Outcome::Failed(e, Some(name)),
@@ -847,44 +851,6 @@ fn region_weights(table: &toml::Table, base: &Path, out: &mut Vec<PathBuf>) {
     }
 }
 
-/// The files a validated lineage names (meshes, averages, weight maps).
-fn lineage_inputs(lineage: &Lineage) -> Vec<PathBuf> {
-    let mut out: Vec<PathBuf> = lineage.sources.clone();
-    out.extend(lineage.meshes.iter().flatten().map(|f| f.path.clone()));
-    out.extend(
-        [&lineage.mesh.female_average, &lineage.mesh.male_average]
-            .into_iter()
-            .flatten()
-            .map(|f| f.path.clone()),
-    );
-    for r in &lineage.mesh.regions {
-        if let RegionSource::Weights(f) = &r.source {
-            out.push(f.path.clone());
-        }
-    }
-    out
-}
-
-/// An absolute, lexically normalised path (no `.` or `..`; links kept).
-fn absolute(path: &Path) -> PathBuf {
-    let joined = if path.is_absolute() {
-        path.to_path_buf()
-    } else {
-        std::env::current_dir().unwrap_or_default().join(path)
-    };
-    let mut out = PathBuf::new();
-    for c in joined.components() {
-        match c {
-            Component::CurDir => {}
-            Component::ParentDir => {
-                out.pop();
-            }
-            other => out.push(other),
-        }
-    }
-    out
-}
-
 /// `YYYY-MM-DDTHH:MM:SS.mmmZ`.
 fn rfc3339(t: SystemTime) -> String {
     let d = t.duration_since(SystemTime::UNIX_EPOCH).unwrap_or_default();
@@ -919,11 +885,6 @@ mod tests {
         let t = SystemTime::UNIX_EPOCH + Duration::from_millis(1_700_000_000_123);
         assert_eq!(rfc3339(t), "2023-11-14T22:13:20.123Z");
         assert_eq!(rfc3339(SystemTime::UNIX_EPOCH), "1970-01-01T00:00:00.000Z");
-    }
-
-    #[test]
-    fn paths_are_normalised() {
-        assert_eq!(absolute(Path::new("/a/./b/../c")), PathBuf::from("/a/c"));
     }
 
     #[test]

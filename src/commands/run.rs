@@ -2,7 +2,8 @@
 
 use std::path::{Path, PathBuf};
 
-use crate::build::{BuildOptions, BuildReport, build, load_assets, mesh_error, model};
+use crate::build::{BuildOptions, BuildReport, build_claimed, load_assets, mesh_error, model};
+use crate::claim::Claim;
 use crate::config;
 use crate::error::Result;
 use crate::lineage::Lineage;
@@ -21,11 +22,14 @@ pub fn run_with(
     run_lineage(&config::load_with(path, load)?, options)
 }
 
-/// Builds an already loaded lineage into `options.out`.
+/// Builds an already loaded lineage into `options.out`. The output folder
+/// is claimed first: a folder kindred may not replace is refused, and a
+/// build of the same folder in progress is waited for, before any work.
 pub fn run_lineage(lineage: &Lineage, options: &BuildOptions) -> Result<BuildReport> {
+    let claim = Claim::take(&options.out, lineage, &mut |m| eprintln!("{m}"))?;
     let assets = load_assets(lineage).map_err(mesh_error)?;
     let model = model(lineage, &assets)?;
-    build(lineage, &model, options)
+    build_claimed(lineage, &model, &claim, options)
 }
 
 /// The default output folder of a lineage: `out/<name>` beside its file.

@@ -26,6 +26,7 @@ use crate::lineage::{
     MAX_ID_LEN, MAX_INDIVIDUALS, MAX_MEIOSES_PER_PARENT, MeshSettings, NormalModel, RegionDef,
     RegionSource,
 };
+use crate::paths::absolute;
 use crate::seed::rng_for;
 
 pub use genome::{DEFAULT_GENOME, MAX_GENES, MAX_LENGTH_CM, parse_genome};
@@ -176,23 +177,6 @@ struct Root {
     drop_folder: bool,
 }
 
-/// Absolute, with `.` and `..` resolved without touching the filesystem.
-fn lexical(path: &Path) -> PathBuf {
-    use std::path::Component;
-    let absolute = std::path::absolute(path).unwrap_or_else(|_| path.to_path_buf());
-    let mut out = PathBuf::new();
-    for c in absolute.components() {
-        match c {
-            Component::ParentDir => {
-                out.pop();
-            }
-            Component::CurDir => {}
-            other => out.push(other),
-        }
-    }
-    out
-}
-
 impl Root {
     fn new(shown: PathBuf, drop_folder: bool) -> Self {
         let dir = if shown.as_os_str().is_empty() {
@@ -201,7 +185,7 @@ impl Root {
             shown.as_path()
         };
         Root {
-            lexical: lexical(dir),
+            lexical: absolute(dir),
             real: std::fs::canonicalize(dir).ok(),
             shown,
             drop_folder,
@@ -231,7 +215,7 @@ impl Root {
             ));
         }
         let joined = base.join(named);
-        if !lexical(&joined).starts_with(&self.lexical) {
+        if !absolute(&joined).starts_with(&self.lexical) {
             return Some(format!(
                 "'{written}' climbs out of {} with '..'",
                 self.describe()

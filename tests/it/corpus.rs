@@ -240,12 +240,18 @@ fn expect_failure(lineage: &str, name: &str, code: u8, extra: &[&str], scrub: Op
             snapshot(&out) == before,
             "{name}: kindred {command} changed the previous output"
         );
-        let names: Vec<String> = std::fs::read_dir(tmp.path())
+        let mut names: Vec<String> = std::fs::read_dir(tmp.path())
             .expect("tmp readable")
             .flatten()
             .map(|e| e.file_name().to_string_lossy().into_owned())
             .collect();
-        assert_eq!(names, ["out"], "{name}: kindred {command} left {names:?}");
+        names.sort();
+        // The good run's lock file stays beside its output by design.
+        assert_eq!(
+            names,
+            [".out.kindred-lock", "out"],
+            "{name}: kindred {command} left {names:?}"
+        );
     }
 }
 
@@ -740,7 +746,7 @@ fn watch_reports_corpus_cases_and_keeps_the_last_good_output() {
         .expect("out")
         .flatten()
         .map(|e| e.file_name().to_string_lossy().into_owned())
-        .filter(|n| n.contains("kindred-"))
+        .filter(|n| crate::support::is_leftover(n))
         .collect();
     assert_eq!(names, Vec::<String>::new(), "no staging left");
 }

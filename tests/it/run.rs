@@ -411,7 +411,13 @@ fn example_outputs_match_their_committed_digest() {
     let out = outputs();
     let mut digest = String::new();
     for (name, dir) in [("case1", &out.case1), ("case2", &out.case2)] {
+        // The ownership marker (tested on its own in claim.rs and run.rs)
+        // is not the run's data: the digest covers exactly what it did
+        // before the marker existed.
         for (path, bytes) in snapshot(dir) {
+            if path == Path::new(kindred::claim::MARKER) {
+                continue;
+            }
             digest.push_str(&format!(
                 "{name}/{} {} {:016x}\n",
                 path.display(),

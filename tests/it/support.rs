@@ -210,6 +210,12 @@ pub fn files(dir: &Path) -> BTreeMap<PathBuf, Vec<u8>> {
     files_with(dir, <[u8]>::to_vec)
 }
 
+/// Whether a name is one of kindred's scratch names (staging or swap
+/// folders); the lock file beside an output stays by design and is not one.
+pub fn is_leftover(name: &str) -> bool {
+    name.contains(".kindred-") && !name.ends_with(".kindred-lock")
+}
+
 /// kindred's staging or swap folders left beside the output folder `out`.
 pub fn scratch_beside(out: &Path) -> Vec<String> {
     let parent = out.parent().expect("an output folder has a parent");
@@ -218,7 +224,7 @@ pub fn scratch_beside(out: &Path) -> Vec<String> {
             entries
                 .flatten()
                 .map(|e| e.file_name().to_string_lossy().into_owned())
-                .filter(|n| n.contains(".kindred-"))
+                .filter(|n| is_leftover(n))
                 .collect()
         })
         .unwrap_or_default()

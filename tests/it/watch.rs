@@ -267,7 +267,7 @@ fn scratch(out: &Path) -> Vec<String> {
         .map(|d| {
             d.filter_map(|e| e.ok())
                 .map(|e| e.file_name().to_string_lossy().into_owned())
-                .filter(|n| n.contains(".kindred-"))
+                .filter(|n| crate::support::is_leftover(n))
                 .collect()
         })
         .unwrap_or_default()
@@ -484,9 +484,17 @@ fn watch_exits_cleanly_on_sigint_during_a_build() {
     )
     .unwrap();
     // Interrupt as soon as the build's staging folder shows (or after 3 s).
-    let staging = drop.out().join(".family.kindred-staging");
+    let staging = || {
+        fs::read_dir(drop.out()).is_ok_and(|d| {
+            d.flatten().any(|e| {
+                e.file_name()
+                    .to_string_lossy()
+                    .starts_with(".family.kindred-staging")
+            })
+        })
+    };
     let start = Instant::now();
-    while !staging.exists() && start.elapsed() < Duration::from_secs(3) {
+    while !staging() && start.elapsed() < Duration::from_secs(3) {
         std::thread::sleep(Duration::from_millis(1));
     }
     assert_eq!(daemon.interrupt(), 0, "{}", daemon.log());
