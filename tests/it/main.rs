@@ -5,6 +5,7 @@ mod corpus;
 mod genetics;
 mod kill;
 mod mesh;
+mod ownership;
 mod perf;
 mod run;
 mod support;
