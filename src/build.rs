@@ -58,6 +58,8 @@ pub struct BuildReport {
     pub reused: usize,
     /// Wall time.
     pub seconds: f64,
+    /// What the meshes hold that kindred dropped (see [`Assets::warnings`]).
+    pub warnings: Vec<Problem>,
 }
 
 /// The founder meshes of a lineage, read and checked.
@@ -68,6 +70,9 @@ pub struct Assets {
     pub female_average: Option<MeshFile>,
     /// Given male average.
     pub male_average: Option<MeshFile>,
+    /// What the files hold that kindred drops (skins, morph targets...),
+    /// once per file, placed where the file is first named.
+    pub warnings: Vec<Problem>,
 }
 
 /// A founder mesh that could not be read, with whether it looked incomplete
@@ -87,26 +92,35 @@ pub fn load_assets(lineage: &Lineage) -> std::result::Result<Assets, Vec<MeshPro
 }
 
 /// [`load_assets`] with the GLB reader given, so that a caller (the watch
-/// daemon) can reuse meshes it read before and that did not change.
+/// daemon) can reuse meshes it read before and that did not change. Each
+/// file is read once, however many founders name it.
 pub fn load_assets_with(
     lineage: &Lineage,
     read_glb: &mut dyn FnMut(&Path) -> std::result::Result<MeshFile, GlbError>,
 ) -> std::result::Result<Assets, Vec<MeshProblem>> {
     let mut problems: Vec<MeshProblem> = Vec::new();
+    let mut warnings: Vec<Problem> = Vec::new();
     let founders: Vec<usize> = lineage.pedigree.founders().collect();
+    let mut read_once: BTreeMap<PathBuf, std::result::Result<MeshFile, GlbError>> =
+        BTreeMap::new();
     let mut read =
         |file: &FileRef, field: String, problems: &mut Vec<MeshProblem>| -> Option<MeshFile> {
-            match read_glb(&file.path) {
+            let result = read_once.entry(file.path.clone()).or_insert_with(|| {
+                let read = read_glb(&file.path);
+                if let Ok(mesh) = &read {
+                    warnings.extend(mesh.warnings.iter().map(|w| {
+                        file.problem(&field, format!("{}: {w}", file.path.display()))
+                    }));
+                }
+                read
+            });
+            match result.clone() {
                 Ok(mesh) => Some(mesh),
                 Err(e) => {
                     let incomplete = matches!(e, GlbError::Incomplete(_));
-                    let message = if file.path.exists() {
-                        format!("{}: {}", file.path.display(), e.message())
-                    } else {
-                        format!(
-                            "{} does not exist; check the path (relative to the lineage file)",
-                            file.path.display()
-                        )
+                    let message = match &e {
+                        GlbError::Unreadable(m) => format!("{} {m}", file.path.display()),
+                        _ => format!("{}: {}", file.path.display(), e.message()),
                     };
                     problems.push(MeshProblem {
                         problem: file.problem(field, message),
@@ -204,6 +218,7 @@ pub fn load_assets_with(
         founders: meshes.into_iter().flatten().collect(),
         female_average,
         male_average,
+        warnings,
     })
 }
 
@@ -329,6 +344,7 @@ pub fn build_claimed(
         written: jobs.len() - reused,
         reused,
         seconds: started.elapsed().as_secs_f64(),
+        warnings: Vec::new(),
     })
 }
 

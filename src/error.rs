@@ -113,12 +113,22 @@ pub enum Error {
     Tool(String),
 }
 
+/// The most problems printed for one error; the rest are counted.
+pub const MAX_SHOWN_PROBLEMS: usize = 50;
+
 fn list(problems: &[Problem]) -> String {
-    problems
+    let mut lines: Vec<String> = problems
         .iter()
+        .take(MAX_SHOWN_PROBLEMS)
         .map(ToString::to_string)
-        .collect::<Vec<_>>()
-        .join("\n")
+        .collect();
+    if problems.len() > MAX_SHOWN_PROBLEMS {
+        lines.push(format!(
+            "… and {} more problems (fix these first and check again)",
+            problems.len() - MAX_SHOWN_PROBLEMS
+        ));
+    }
+    lines.join("\n")
 }
 
 /// Documented exit codes (README, `kindred --help`).

@@ -23,6 +23,7 @@ pub mod config;
 pub mod describe;
 pub mod error;
 pub mod genetics;
+pub mod input;
 pub mod layout;
 pub mod lineage;
 pub mod mesh;

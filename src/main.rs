@@ -232,6 +232,9 @@ fn run(
         progress: !quiet,
     };
     let report = commands::run_lineage(&lineage, &options)?;
+    for w in &report.warnings {
+        eprintln!("warning: {w}");
+    }
     if !quiet {
         eprintln!(
             "{}: {} individuals in {} ({} written, {} unchanged) in {:.2} s",

@@ -761,7 +761,7 @@ fn log(line: &str) {
 
 /// Whether a TOML file is a lineage: it has a `[lineage]` table.
 fn is_lineage_file(path: &Path) -> bool {
-    let Ok(text) = std::fs::read_to_string(path) else {
+    let Some(text) = raw_text(path) else {
         return false;
     };
     let header = text.lines().any(|l| {
@@ -775,12 +775,17 @@ fn is_lineage_file(path: &Path) -> bool {
             .is_ok_and(|t| t.get("lineage").is_some_and(toml::Value::is_table))
 }
 
+/// A TOML file's text, read as the loader reads it (a regular file within
+/// the size limit: a FIFO here must not hang the daemon).
+fn raw_text(path: &Path) -> Option<String> {
+    crate::input::read_text_limited(path, config::MAX_TOML_BYTES)
+        .ok()
+        .flatten()
+}
+
 /// The `[lineage] name` of a lineage file, read raw.
 fn raw_name(path: &Path) -> Option<String> {
-    let table = std::fs::read_to_string(path)
-        .ok()?
-        .parse::<toml::Table>()
-        .ok()?;
+    let table = raw_text(path)?.parse::<toml::Table>().ok()?;
     Some(table.get("lineage")?.get("name")?.as_str()?.to_string())
 }
 
@@ -798,10 +803,7 @@ fn safe_name(name: &str) -> Option<String> {
 /// The files a lineage TOML names, read from its raw TOML (so they are known
 /// even when it does not validate). `None` when it does not parse.
 fn raw_inputs(path: &Path) -> Option<Vec<PathBuf>> {
-    let table = std::fs::read_to_string(path)
-        .ok()?
-        .parse::<toml::Table>()
-        .ok()?;
+    let table = raw_text(path)?.parse::<toml::Table>().ok()?;
     let base = path.parent().unwrap_or(Path::new("")).to_path_buf();
     let mut out = Vec::new();
     let string = |v: Option<&toml::Value>| v.and_then(toml::Value::as_str).map(str::to_string);
@@ -820,9 +822,7 @@ fn raw_inputs(path: &Path) -> Option<Vec<PathBuf>> {
     region_weights(&table, &base, &mut out);
     if let Some(r) = string(mesh.and_then(|m| m.get("regions"))) {
         let regions = base.join(r);
-        if let Some(t) = std::fs::read_to_string(&regions)
-            .ok()
-            .and_then(|s| s.parse::<toml::Table>().ok())
+        if let Some(t) = raw_text(&regions).and_then(|s| s.parse::<toml::Table>().ok())
         {
             let rbase = regions.parent().unwrap_or(Path::new("")).to_path_buf();
             region_weights(&t, &rbase, &mut out);

@@ -40,6 +40,9 @@ pub fn check_with(path: &Path, load: &config::LoadOptions, out: &mut dyn Write) 
     }
     if lineage.meshes.iter().any(Option::is_some) {
         let assets = load_assets(&lineage).map_err(mesh_error)?;
+        for w in &assets.warnings {
+            text.push_str(&format!("warning: {w}\n"));
+        }
         let model = model(&lineage, &assets)?;
         text.push_str(&format!(
             "meshes: {} founders share one topology ({} vertices in {} primitives); {:.1}% of the founders' variation lies where no gene's region reaches{}\n",

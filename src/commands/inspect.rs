@@ -13,7 +13,8 @@ use crate::lineage::Lineage;
 pub fn inspect(lineage: &Lineage, id: &str, out: &mut dyn Write) -> Result<()> {
     let person = lineage.person(id).ok_or_else(|| {
         Error::Usage(format!(
-            "'{id}' is not an individual of {}",
+            "'{}' is not an individual of {}",
+            crate::paths::shown(id),
             lineage.file.display()
         ))
     })?;

@@ -29,7 +29,11 @@ pub fn run_lineage(lineage: &Lineage, options: &BuildOptions) -> Result<BuildRep
     let claim = Claim::take(&options.out, lineage, &mut |m| eprintln!("{m}"))?;
     let assets = load_assets(lineage).map_err(mesh_error)?;
     let model = model(lineage, &assets)?;
-    build_claimed(lineage, &model, &claim, options)
+    let report = build_claimed(lineage, &model, &claim, options)?;
+    Ok(BuildReport {
+        warnings: assets.warnings,
+        ..report
+    })
 }
 
 /// The default output folder of a lineage: `out/<name>` beside its file.

@@ -31,7 +31,7 @@ pub(crate) fn crossover(c: schema::Crossover) -> CrossoverModel {
 
 /// Parses and validates a genome; `path` names it in problems.
 pub fn parse_genome(path: &Path, text: &str) -> Result<Genome, Vec<Problem>> {
-    let source = Source { path, text };
+    let source = Source::new(path, text);
     let file: schema::GenomeFile = source.parse().map_err(|p| vec![p])?;
     let mut problems = Vec::new();
     let report = |problems: &mut Vec<Problem>, span, field: String, msg: String| {

@@ -7,6 +7,7 @@
 pub mod schema;
 
 mod genome;
+mod lines;
 
 use std::collections::{BTreeMap, BTreeSet};
 use std::ops::Range;
@@ -27,6 +28,7 @@ use crate::lineage::{
     RegionSource,
 };
 use crate::paths::absolute;
+use lines::LineIndex;
 use crate::seed::rng_for;
 
 pub use genome::{DEFAULT_GENOME, MAX_GENES, MAX_LENGTH_CM, parse_genome};
@@ -34,15 +36,27 @@ pub use genome::{DEFAULT_GENOME, MAX_GENES, MAX_LENGTH_CM, parse_genome};
 /// The largest TOML file kindred reads.
 pub const MAX_TOML_BYTES: u64 = 16 * 1024 * 1024;
 
-/// A TOML text with its path, for turning spans into locations.
+/// A TOML text with its path and line index, for turning spans into locations.
 pub(crate) struct Source<'a> {
     pub path: &'a Path,
     pub text: &'a str,
+    lines: LineIndex,
 }
 
-impl Source<'_> {
+impl<'a> Source<'a> {
+    pub fn new(path: &'a Path, text: &'a str) -> Self {
+        Source {
+            path,
+            text,
+            lines: LineIndex::new(text),
+        }
+    }
+
     pub fn at(&self, span: Range<usize>) -> Location {
-        Location::at(self.path, self.text, span.start)
+        Location {
+            file: self.path.to_path_buf(),
+            line_col: Some(self.lines.line_col(self.text, span.start)),
+        }
     }
 
     pub fn problem(
@@ -75,27 +89,13 @@ impl Source<'_> {
 
 /// Reads a UTF-8 input file within the size limit, as a problem on failure.
 pub(crate) fn read_text(path: &Path, what: &str) -> std::result::Result<String, Problem> {
-    let too_big = std::fs::metadata(path)
-        .map(|m| m.len() > MAX_TOML_BYTES)
-        .unwrap_or(false);
-    if too_big {
-        return Err(Problem::new(
-            Location::file(path),
-            "",
-            format!(
-                "{what} is larger than the {} MiB limit",
-                MAX_TOML_BYTES >> 20
-            ),
-        ));
-    }
-    std::fs::read_to_string(path).map_err(|e| {
-        let message = if e.kind() == std::io::ErrorKind::InvalidData {
-            format!("{what} is not UTF-8 text; save it as UTF-8")
-        } else {
-            format!("cannot read {what}: {e}")
-        };
-        Problem::new(Location::file(path), "", message)
-    })
+    use crate::input::read_text_limited;
+    let message = match read_text_limited(path, MAX_TOML_BYTES) {
+        Ok(Some(text)) => return Ok(text),
+        Ok(None) => format!("{what} is not UTF-8 text; save it as UTF-8"),
+        Err(e) => format!("{what} {}", e.message()),
+    };
+    Err(Problem::new(Location::file(path), "", message))
 }
 
 /// How a lineage is loaded.
@@ -130,7 +130,7 @@ pub fn load_str(path: &Path, text: &str) -> Result<Lineage> {
 
 /// Validates a lineage given as text, with `options`.
 pub fn load_str_with(path: &Path, text: &str, options: &LoadOptions) -> Result<Lineage> {
-    let source = Source { path, text };
+    let source = Source::new(path, text);
     let file: schema::LineageFile = source.parse().map_err(|p| Error::Lineage(vec![p]))?;
     let base = path.parent().unwrap_or(Path::new("")).to_path_buf();
     let root = (!options.allow_outside).then(|| {
@@ -281,6 +281,14 @@ impl Validator<'_> {
 
     /// Reports a path that leads out of the root; returns whether it stays in.
     fn confined(&mut self, name: &Spanned<String>, field: &str) -> bool {
+        if name.get_ref().trim().is_empty() {
+            self.report(
+                name.span(),
+                field,
+                "the path is empty; name a file (relative to the lineage file)",
+            );
+            return false;
+        }
         let Some(why) = self
             .root
             .as_ref()
@@ -436,7 +444,7 @@ impl Validator<'_> {
                         format!("couple[{c}].{role}"),
                         format!(
                             "'{}' is not defined; add a [[founder]] or a child with this id",
-                            name.get_ref()
+                            crate::paths::shown(name.get_ref())
                         ),
                     );
                 }
@@ -462,12 +470,19 @@ impl Validator<'_> {
         let pedigree = match Pedigree::new(persons, couples) {
             Ok(p) => Some(p),
             Err(errors) => {
+                // Ids by person index, built once (not searched per problem).
+                let mut names: Vec<Option<&str>> = vec![None; spans.len()];
+                for (n, &i) in &ids {
+                    if let Some(slot) = names.get_mut(i) {
+                        *slot = Some(n.as_str());
+                    }
+                }
                 for e in errors {
                     if matches!(e, PedigreeError::Orphan { person } if dropped_children.contains(&person))
                     {
                         continue;
                     }
-                    self.pedigree_problem(e, &spans, &couple_spans, &ids);
+                    self.pedigree_problem(e, &spans, &couple_spans, &names);
                 }
                 None
             }
@@ -505,7 +520,13 @@ impl Validator<'_> {
                 id.span(),
                 field,
                 format!(
-                    "'{s}' is not a valid id: use 1 to {MAX_ID_LEN} letters, digits, '_', '-' or '.', not starting with '.'"
+                    "'{}'{} is not a valid id: use 1 to {MAX_ID_LEN} letters, digits, '_', '-' or '.', not starting with '.'",
+                    crate::paths::shown(s),
+                    if s.len() > MAX_ID_LEN {
+                        format!(" ({} characters)", s.chars().count())
+                    } else {
+                        String::new()
+                    }
                 ),
             );
         }
@@ -833,7 +854,7 @@ impl Validator<'_> {
                     None => self.report(
                         carried.span(),
                         field,
-                        format!("'{}' is not a founder; a carried allele comes from another founder's mesh", carried.get_ref()),
+                        format!("'{}' is not a founder; a carried allele comes from another founder's mesh", crate::paths::shown(carried.get_ref())),
                     ),
                 }
             }
@@ -847,12 +868,14 @@ impl Validator<'_> {
         error: PedigreeError,
         id_spans: &[Range<usize>],
         couples: &[(usize, Range<usize>, Range<usize>)],
-        ids: &BTreeMap<String, usize>,
+        names: &[Option<&str>],
     ) {
         let name = |p: usize| {
-            ids.iter()
-                .find(|(_, i)| **i == p)
-                .map_or("?".to_string(), |(n, _)| n.clone())
+            names
+                .get(p)
+                .copied()
+                .flatten()
+                .map_or("?".to_string(), crate::paths::shown)
         };
         let couple = |c: usize| &couples[c];
         match error {
@@ -951,10 +974,7 @@ impl Validator<'_> {
             match self.read_named(file, &path, "the regions file", "mesh.regions") {
                 Err(p) => self.problems.push(p),
                 Ok(text) => {
-                    let source = Source {
-                        path: &path,
-                        text: &text,
-                    };
+                    let source = Source::new(&path, &text);
                     match source.parse::<schema::RegionsFile>() {
                         Err(p) => self.problems.push(p),
                         Ok(parsed) => {
@@ -1212,25 +1232,31 @@ fn mode(m: schema::Mode) -> DominanceMode {
 }
 
 fn unknown_gene(genome: &Genome, name: &str) -> String {
+    let shown = crate::paths::shown(name);
     let names: Vec<&str> = genome.genes.iter().map(|g| g.name.as_str()).collect();
     match closest(name, &names) {
-        Some(best) => format!("'{name}' is not a gene of the genome (did you mean '{best}'?)"),
-        None => format!("'{name}' is not a gene of the genome"),
+        Some(best) => format!("'{shown}' is not a gene of the genome (did you mean '{best}'?)"),
+        None => format!("'{shown}' is not a gene of the genome"),
     }
 }
 
 fn unknown_trait(genome: &Genome, name: &str) -> String {
     let names: Vec<&str> = genome.traits.iter().map(|t| t.name.as_str()).collect();
     format!(
-        "'{name}' is not a colour trait of the genome (traits: {})",
+        "'{}' is not a colour trait of the genome (traits: {})",
+        crate::paths::shown(name),
         names.join(", ")
     )
 }
 
 /// The candidate within edit distance 3 of `name`, if any.
 pub(crate) fn closest<'a>(name: &str, candidates: &[&'a str]) -> Option<&'a str> {
+    // Names whose lengths differ by more than 3 cannot be within 3 edits:
+    // skipped without the quadratic distance (it runs once per problem).
     candidates
         .iter()
+        .filter(|c| c.len().abs_diff(name.len()) <= 3 * 4)
+        .filter(|c| c.chars().count().abs_diff(name.chars().count()) <= 3)
         .map(|c| (edit_distance(name, c), *c))
         .filter(|(d, _)| *d <= 3)
         .min()

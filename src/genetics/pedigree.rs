@@ -185,7 +185,12 @@ fn required_sexes(
         PersonKind::Child { sex } => sex,
     };
     let mut role: Vec<Option<Sex>> = vec![None; persons.len()];
+    let mut both = vec![false; persons.len()];
     for (c, couple) in couples.iter().enumerate() {
+        // Father and mother the same person is reported once, as such.
+        if couple.father == couple.mother {
+            continue;
+        }
         for (p, sex) in [(couple.father, Sex::Male), (couple.mother, Sex::Female)] {
             match declared(p) {
                 Some(d) if d != sex => errors.push(if sex == Sex::Male {
@@ -197,7 +202,8 @@ fn required_sexes(
             }
             match role[p] {
                 Some(r) if r != sex => {
-                    if !errors.contains(&PedigreeError::BothRoles { person: p }) {
+                    if !both[p] {
+                        both[p] = true;
                         errors.push(PedigreeError::BothRoles { person: p });
                     }
                 }

@@ -14,7 +14,7 @@ use gltf_json as json;
 use json::validation::Checked::Valid;
 use json::validation::USize64;
 
-use super::{MeshFile, Primitive, Topology};
+use super::{MeshFile, Topology};
 
 /// The largest GLB kindred reads.
 pub const MAX_GLB_BYTES: u64 = 512 * 1024 * 1024;
@@ -31,13 +31,16 @@ pub enum GlbError {
     Incomplete(String),
     /// Anything else: not a GLB, unsupported, no mesh, limits.
     Invalid(String),
+    /// The file could not be read (missing, not a regular file, too big);
+    /// the message follows the path (`PATH does not exist; ...`).
+    Unreadable(String),
 }
 
 impl GlbError {
     /// The sentence describing the problem.
     pub fn message(&self) -> &str {
         match self {
-            GlbError::Incomplete(m) | GlbError::Invalid(m) => m,
+            GlbError::Incomplete(m) | GlbError::Invalid(m) | GlbError::Unreadable(m) => m,
         }
     }
 }
@@ -49,19 +52,10 @@ const COMPRESSION: [(&str, &str); 3] = [
     ("EXT_meshopt_compression", "meshopt compression"),
 ];
 
-/// Reads a founder GLB file.
+/// Reads a founder GLB file (a regular file within [`MAX_GLB_BYTES`]).
 pub fn read_file(path: &Path) -> Result<MeshFile, GlbError> {
-    let len = std::fs::metadata(path)
-        .map_err(|e| GlbError::Invalid(format!("cannot read the file: {e}")))?
-        .len();
-    if len > MAX_GLB_BYTES {
-        return Err(GlbError::Invalid(format!(
-            "the file is {len} bytes, over the {} MiB limit",
-            MAX_GLB_BYTES >> 20
-        )));
-    }
-    let bytes =
-        std::fs::read(path).map_err(|e| GlbError::Invalid(format!("cannot read the file: {e}")))?;
+    let bytes = crate::input::read_limited(path, MAX_GLB_BYTES)
+        .map_err(|e| GlbError::Unreadable(e.message()))?;
     read(&bytes)
 }
 
@@ -123,87 +117,17 @@ pub fn read(bytes: &[u8]) -> Result<MeshFile, GlbError> {
         }
     }
 
-    let total: usize = mesh
-        .primitives()
-        .map(|p| p.get(&gltf::Semantic::Positions).map_or(0, |a| a.count()))
-        .sum();
-    if total > MAX_VERTICES {
-        return Err(GlbError::Invalid(format!(
-            "it has {total} vertices, over the limit of {MAX_VERTICES}"
-        )));
-    }
-
-    let mut primitives = Vec::new();
-    let mut positions: Vec<Vec3> = Vec::with_capacity(total);
-    let mut normals: Vec<Vec3> = Vec::with_capacity(total);
-    let mut all_normals = true;
-    for (i, p) in mesh.primitives().enumerate() {
-        if p.mode() != gltf::mesh::Mode::Triangles {
-            return Err(GlbError::Invalid(format!(
-                "primitive {i} is {:?}, not triangles",
-                p.mode()
-            )));
-        }
-        let reader = p.reader(|b| (b.index() == 0).then_some(blob));
-        let start = positions.len();
-        let pos = reader
-            .read_positions()
-            .ok_or_else(|| GlbError::Invalid(format!("primitive {i} has no readable POSITION")))?;
-        positions.extend(pos.map(Vec3::from));
-        let count = positions.len() - start;
-        match reader.read_normals() {
-            Some(n) if all_normals => {
-                let before = normals.len();
-                normals.extend(n.map(Vec3::from));
-                if normals.len() - before != count {
-                    return Err(GlbError::Invalid(format!(
-                        "primitive {i} has a NORMAL count that differs from POSITION"
-                    )));
-                }
-            }
-            _ => all_normals = false,
-        }
-        let uvs: Option<Vec<[f32; 2]>> = reader.read_tex_coords(0).map(|t| t.into_f32().collect());
-        if uvs.as_ref().is_some_and(|u| u.len() != count) {
-            return Err(GlbError::Invalid(format!(
-                "primitive {i} has a TEXCOORD_0 count that differs from POSITION"
-            )));
-        }
-        let indices: Vec<u32> = match reader.read_indices() {
-            Some(ix) => ix.into_u32().collect(),
-            None => (0..count as u32).collect(),
-        };
-        if let Some(bad) = indices.iter().find(|&&x| x as usize >= count) {
-            return Err(GlbError::Invalid(format!(
-                "primitive {i} has index {bad} beyond its {count} vertices"
-            )));
-        }
-        if !indices.len().is_multiple_of(3) {
-            return Err(GlbError::Invalid(format!(
-                "primitive {i} has {} indices, not a multiple of 3",
-                indices.len()
-            )));
-        }
-        if positions[start..].iter().any(|v| !v.is_finite()) {
-            return Err(GlbError::Invalid(format!(
-                "primitive {i} has non-finite vertex positions"
-            )));
-        }
-        primitives.push(Primitive {
-            vertices: start..positions.len(),
-            indices,
-            uvs,
-            material: p.material().index(),
-        });
-    }
+    let decoded = super::decode::decode(&mesh, blob)?;
+    let warnings = super::decode::dropped(document, &mesh);
     let materials = document.as_json().materials.clone();
     Ok(MeshFile {
         topology: Topology {
-            primitives,
+            primitives: decoded.primitives,
             materials,
         },
-        positions,
-        normals: (all_normals && normals.iter().all(|n| n.is_finite())).then_some(normals),
+        positions: decoded.positions,
+        normals: decoded.normals,
+        warnings,
     })
 }
 

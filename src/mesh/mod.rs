@@ -1,6 +1,7 @@
 //! The mesh side: founder GLBs in, expressed individuals out.
 //!
 //! - [`glb`]: reading and writing GLB files;
+//! - [`decode`]: bounded decoding of a GLB's mesh, and what kindred drops;
 //! - [`topology`]: the shared-topology check across founders;
 //! - [`regions`]: influence zones of the shape genes (landmarks, weight maps);
 //! - [`model`]: the expression model (sex averages, allele displacements) and
@@ -10,6 +11,7 @@
 //! Every founder shares one [`Topology`]; a mesh is then just its positions
 //! and normals, concatenated over primitives.
 
+pub mod decode;
 pub mod glb;
 pub mod model;
 pub mod normals;
@@ -68,4 +70,7 @@ pub struct MeshFile {
     pub positions: Vec<Vec3>,
     /// Normals, when every primitive has them.
     pub normals: Option<Vec<Vec3>>,
+    /// What the file holds that kindred drops (skins, animations, morph
+    /// targets, node transforms), one sentence each.
+    pub warnings: Vec<String>,
 }

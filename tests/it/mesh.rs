@@ -57,6 +57,7 @@ pub fn grid(cols: usize, rows: usize, flip: bool) -> MeshFile {
         },
         positions,
         normals: None,
+        warnings: Vec::new(),
     }
 }
 
