@@ -96,6 +96,8 @@ pub fn tree(options: &TreeOptions) -> Result<PathBuf> {
     if let Some(png) = &options.render {
         command.arg("--render").arg(png);
     }
+    let modified = |p: &Path| std::fs::metadata(p).and_then(|m| m.modified()).ok();
+    let before = modified(&blend);
     let output = command.output();
     let _ = std::fs::remove_dir_all(&script_dir);
     let output =
@@ -112,6 +114,15 @@ pub fn tree(options: &TreeOptions) -> Result<PathBuf> {
             "Blender failed on {} ({}): {reason}",
             manifest.display(),
             output.status
+        )));
+    }
+    // Blender can exit 0 without saving (a script that never reached the
+    // save): trust the file, not the exit code.
+    let after = modified(&blend);
+    if after.is_none() || after == before {
+        return Err(Error::Tool(format!(
+            "Blender exited without saving {}; run the tree script by hand to see why",
+            blend.display()
         )));
     }
     Ok(blend)

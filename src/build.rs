@@ -292,14 +292,11 @@ pub fn build_claimed(
         .map(|p| job(lineage, model, &family, p, global, &founder_prints))
         .collect();
 
-    let threads = options
-        .jobs
-        .unwrap_or_else(|| std::thread::available_parallelism().map_or(1, |n| n.get()))
-        .max(1);
+    let threads = worker_threads(options.jobs)?;
     let pool = rayon::ThreadPoolBuilder::new()
         .num_threads(threads)
         .build()
-        .map_err(|e| Error::Usage(format!("cannot start {threads} worker threads: {e}")))?;
+        .map_err(|e| Error::System(format!("cannot start {threads} worker threads: {e}")))?;
     let bar = progress_bar(options.progress, jobs.len() as u64);
     let results: Vec<Result<bool>> = pool.install(|| {
         jobs.par_iter()
@@ -346,6 +343,33 @@ pub fn build_claimed(
         seconds: started.elapsed().as_secs_f64(),
         warnings: Vec::new(),
     })
+}
+
+/// Available cores (1 when unknown).
+fn cores() -> usize {
+    std::thread::available_parallelism().map_or(1, |n| n.get())
+}
+
+/// How many `--jobs` a build may ask for: more threads than this only wait
+/// on each other (and thousands of them take longer to start than to work).
+pub fn max_jobs() -> usize {
+    4 * cores()
+}
+
+/// The worker threads for `--jobs` (`None`: one per core), refused when 0
+/// or over [`max_jobs`].
+pub fn worker_threads(jobs: Option<usize>) -> Result<usize> {
+    match jobs {
+        None => Ok(cores()),
+        Some(0) => Err(Error::Usage("--jobs must be at least 1".into())),
+        Some(n) if n > max_jobs() => Err(Error::Usage(format!(
+            "--jobs {n} is more than {} (4 per core on this machine's {} cores); ask for at most {}, or leave --jobs out for one per core",
+            max_jobs(),
+            cores(),
+            max_jobs()
+        ))),
+        Some(n) => Ok(n),
+    }
 }
 
 fn progress_bar(enabled: bool, len: u64) -> Option<indicatif::ProgressBar> {

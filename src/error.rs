@@ -111,6 +111,10 @@ pub enum Error {
     /// An external tool (Blender) failed or is missing.
     #[error("{0}")]
     Tool(String),
+    /// The system refused kindred something it needs at run time: worker
+    /// threads, signal handlers, file notifications.
+    #[error("{0}")]
+    System(String),
 }
 
 /// The most problems printed for one error; the rest are counted.
@@ -147,6 +151,8 @@ pub mod exit {
     pub const IO: u8 = 5;
     /// Blender (or another external tool) is missing or failed.
     pub const TOOL: u8 = 6;
+    /// The system refused a resource (threads, signal handlers, file watching).
+    pub const SYSTEM: u8 = 7;
 }
 
 impl Error {
@@ -158,6 +164,7 @@ impl Error {
             Error::Io { .. } => exit::IO,
             Error::Usage(_) => exit::USAGE,
             Error::Tool(_) => exit::TOOL,
+            Error::System(_) => exit::SYSTEM,
         }
     }
 
@@ -168,6 +175,12 @@ impl Error {
             path: path.to_path_buf(),
             source,
         }
+    }
+
+    /// Whether this is a write to a closed pipe (`kindred cross --json |
+    /// head`): the reader has all it wants, which is not a failure.
+    pub fn is_broken_pipe(&self) -> bool {
+        matches!(self, Error::Io { source, .. } if source.kind() == std::io::ErrorKind::BrokenPipe)
     }
 
     /// The problems carried, if any.

@@ -14,10 +14,11 @@ Exit codes:
   0  success
   1  internal error (a bug: please report it)
   2  bad command-line usage
-  3  invalid lineage, genome or region file
+  3  invalid, missing or unreadable lineage, genome or region file
   4  a founder mesh is missing, broken or does not match the others
-  5  reading or writing files failed
-  6  Blender is missing or failed";
+  5  writing the output failed (folder, permissions, disk)
+  6  Blender is missing or failed
+  7  the system refused a resource (threads, signal handlers, file watching)";
 
 /// Breeds families of 3D characters by simulated diploid inheritance.
 #[derive(Parser)]
@@ -130,8 +131,24 @@ enum Command {
     },
 }
 
+/// What a panic prints: a bug in kindred, never the user's fault.
+const PANIC_ADVICE: &str = "this is a bug in kindred, not a problem with your files: please report it with the command and the inputs that caused it";
+
 fn main() -> ExitCode {
+    // A panic is reported as an internal error and exits 1, as documented
+    // (not Rust's 101); unwinding first lets staging folders clean up.
+    std::panic::set_hook(Box::new(|info| {
+        eprintln!("error: internal error: {info}\n  {PANIC_ADVICE}");
+    }));
+    std::panic::catch_unwind(run_cli).unwrap_or(ExitCode::from(exit::INTERNAL))
+}
+
+fn run_cli() -> ExitCode {
     let cli = Cli::parse();
+    // Lets the tests prove the panic path (hook, exit code) end to end.
+    if std::env::var_os("KINDRED_TEST_PANIC").is_some() {
+        panic!("KINDRED_TEST_PANIC is set");
+    }
     let stdout = std::io::stdout();
     let mut out = stdout.lock();
     let result = match cli.command {
@@ -207,6 +224,8 @@ fn main() -> ExitCode {
     let _ = out.flush();
     match result {
         Ok(()) => ExitCode::from(exit::OK),
+        // `kindred cross --json | head`: the reader closed the pipe.
+        Err(e) if e.is_broken_pipe() => ExitCode::from(exit::OK),
         Err(e) => {
             report(&e);
             ExitCode::from(e.exit_code())
@@ -221,9 +240,7 @@ fn run(
     quiet: bool,
     load: &config::LoadOptions,
 ) -> kindred::Result<()> {
-    if jobs == Some(0) {
-        return Err(Error::Usage("--jobs must be at least 1".into()));
-    }
+    kindred::build::worker_threads(jobs)?;
     let lineage = config::load_with(path, load)?;
     let out = out.unwrap_or_else(|| commands::default_out(&lineage));
     let options = kindred::build::BuildOptions {
@@ -260,7 +277,7 @@ fn watch(options: kindred::watch::WatchOptions) -> kindred::Result<()> {
             signal_hook::flag::register_conditional_shutdown(signal, 1, Arc::clone(&shutdown))
                 .and_then(|_| signal_hook::flag::register(signal, Arc::clone(&shutdown)));
         if let Err(e) = registered {
-            return Err(Error::Usage(format!("cannot handle signal {signal}: {e}")));
+            return Err(Error::System(format!("cannot handle signal {signal}: {e}")));
         }
     }
     kindred::watch::watch(&options, &shutdown)

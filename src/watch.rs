@@ -140,6 +140,30 @@ impl Watcher {
             Watcher::Poll(d) => d.watch(path, RecursiveMode::Recursive),
         }
     }
+
+    /// Watches `path` again after it was deleted and recreated: the OS
+    /// dropped its watch with the folder.
+    fn rearm(&mut self, path: &Path) -> notify::Result<()> {
+        let _ = match self {
+            Watcher::Native(d) => d.unwatch(path),
+            Watcher::Poll(d) => d.unwatch(path),
+        };
+        self.watch(path)
+    }
+}
+
+/// Refuses an output folder that is the drop folder or holds it: events
+/// under the output are ignored, so such a daemon would never build.
+fn refuse_output_around_drop(options: &WatchOptions, out: &Path) -> Result<()> {
+    let real = |p: &Path| std::fs::canonicalize(p).unwrap_or_else(|_| absolute(p));
+    if real(&options.drop_dir).starts_with(real(out)) {
+        return Err(Error::Usage(format!(
+            "the output {} is the drop folder {} or holds it; the daemon ignores events under its output, so it would never build: choose an --out outside the drop folder (or leave it out for DROP_DIR/out)",
+            out.display(),
+            options.drop_dir.display()
+        )));
+    }
+    Ok(())
 }
 
 /// Watches the drop folder until `shutdown` is set. Returns an error only
@@ -152,10 +176,9 @@ pub fn watch(options: &WatchOptions, shutdown: &AtomicBool) -> Result<()> {
             options.drop_dir.display()
         )));
     }
-    if options.jobs == Some(0) {
-        return Err(Error::Usage("--jobs must be at least 1".into()));
-    }
+    crate::build::worker_threads(options.jobs)?;
     let out = options.out_dir();
+    refuse_output_around_drop(options, &out)?;
     std::fs::create_dir_all(&out).map_err(|e| Error::io("create", &out, e))?;
     if !out.is_dir() {
         return Err(Error::Usage(format!(
@@ -167,7 +190,7 @@ pub fn watch(options: &WatchOptions, shutdown: &AtomicBool) -> Result<()> {
     let (tx, rx) = mpsc::channel::<DebounceEventResult>();
     let config = notify_debouncer_full::Config::default().with_timeout(options.debounce);
     let cannot = |e: notify::Error| {
-        Error::Usage(format!(
+        Error::System(format!(
             "cannot watch {}: {e}; try --poll",
             options.drop_dir.display()
         ))
@@ -200,7 +223,17 @@ pub fn watch(options: &WatchOptions, shutdown: &AtomicBool) -> Result<()> {
     ));
 
     daemon.start(shutdown);
+    let mut armed = true;
     while !shutdown.load(Ordering::SeqCst) {
+        // A deleted drop folder takes its watch with it: watch it again
+        // once it is back, and look at everything in it.
+        if !daemon.drop_abs.is_dir() {
+            armed = false;
+        } else if !armed && watcher.rearm(&daemon.drop_abs).is_ok() {
+            armed = true;
+            log("the drop folder is back; watching it again");
+            daemon.rescan(shutdown);
+        }
         let now = Instant::now();
         let wait = daemon
             .next_retry()
@@ -232,7 +265,7 @@ pub fn watch(options: &WatchOptions, shutdown: &AtomicBool) -> Result<()> {
             }
             Err(mpsc::RecvTimeoutError::Timeout) => {}
             Err(mpsc::RecvTimeoutError::Disconnected) => {
-                return Err(Error::Usage(format!(
+                return Err(Error::System(format!(
                     "the watcher of {} stopped; restart kindred watch",
                     options.drop_dir.display()
                 )));
@@ -427,7 +460,11 @@ impl<'a> Daemon<'a> {
                 }
             }
         }
-        for file in affected {
+        // Removed lineage files first: a file renamed to a name that sorts
+        // earlier then builds after its old name's entry is gone.
+        let (gone, present): (Vec<PathBuf>, Vec<PathBuf>) =
+            affected.into_iter().partition(|f| !f.exists());
+        for file in gone.into_iter().chain(present) {
             if shutdown.load(Ordering::SeqCst) {
                 return;
             }

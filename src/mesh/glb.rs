@@ -174,6 +174,13 @@ fn check_accessor(
         return Err(format!("{name} has no buffer view"));
     };
     let count = accessor.count();
+    // The `gltf` crate's reader computes `count - 1` (it panics on 0 in a
+    // debug build); nothing kindred reads may be empty anyway.
+    if count == 0 {
+        return Err(format!(
+            "{name} has no elements (count 0), so the primitive has no vertices; export the object with its geometry"
+        ));
+    }
     let size = accessor.size();
     let stride = view.stride().unwrap_or(size);
     let view_end = view.offset().checked_add(view.length());
@@ -187,13 +194,10 @@ fn check_accessor(
             "{name} has a byte stride of {stride}, less than its element size {size}"
         ));
     }
-    let needed = match count {
-        0 => Some(0),
-        n => (n - 1)
-            .checked_mul(stride)
-            .and_then(|b| b.checked_add(size))
-            .and_then(|b| b.checked_add(accessor.offset())),
-    };
+    let needed = (count - 1)
+        .checked_mul(stride)
+        .and_then(|b| b.checked_add(size))
+        .and_then(|b| b.checked_add(accessor.offset()));
     if needed.is_none_or(|n| n > view.length()) {
         return Err(format!(
             "{name} claims {count} elements, more than its buffer view of {} bytes holds",

@@ -163,6 +163,20 @@ fn synthetic_meshes() -> BTreeMap<&'static str, Vec<u8>> {
                 serde_json::json!("data:application/octet-stream;base64,AAAAAA==");
         }),
     );
+    // A first primitive with no vertices (POSITION count 0, no indices).
+    m.insert(
+        "zero_vertices.glb",
+        patch_json(&a, |j| {
+            j["accessors"][0]["count"] = serde_json::json!(0);
+            j["accessors"][0]["min"] = serde_json::json!([0.0, 0.0, 0.0]);
+            j["accessors"][0]["max"] = serde_json::json!([0.0, 0.0, 0.0]);
+            let p = &mut j["meshes"][0]["primitives"][0];
+            p["attributes"].as_object_mut().expect("attributes").retain(|k, _| k == "POSITION");
+            p.as_object_mut().expect("primitive").remove("indices");
+        }),
+    );
+    // Finite positions so large that their sum overflows the average.
+    m.insert("huge_positions.glb", founder_glb(3.4e38, false));
     // An accessor claiming far more vertices than the binary chunk holds.
     m.insert(
         "count_beyond_blob.glb",
@@ -333,6 +347,10 @@ corpus! {
     limit_seed => LINEAGE,
     fuzz_missing_position_accessor => MESH,
     fuzz_normal_count => MESH,
+    zero_vertices => MESH,
+    huge_positions => MESH,
+    empty_mesh_path => LINEAGE,
+    self_couple => LINEAGE,
 }
 
 // ------------------------------------------- size limits, generated in a test
