@@ -215,7 +215,7 @@ fn good_output() -> (tempfile::TempDir, PathBuf, BTreeMap<PathBuf, Vec<u8>>) {
 /// Runs `run` and `check` on a corpus lineage (relative to the repository)
 /// and checks the goldens `expected/<name>.{run,check}.txt`, the exit code,
 /// that the previous output is untouched and that no staging folder is left.
-fn expect_failure(lineage: &str, name: &str, code: u8, extra: &[&str], scrub: Option<&Path>) {
+pub(crate) fn expect_failure(lineage: &str, name: &str, code: u8, extra: &[&str], scrub: Option<&Path>) {
     let (tmp, out, before) = good_output();
     let out_s = out.to_str().expect("utf-8 temp path");
     // Machine-specific folders (a symlink's target is shown resolved) become
@@ -357,7 +357,7 @@ corpus! {
 
 /// The good lineage with `edit` applied, written into a fresh temp folder with
 /// copies of the meshes it names.
-fn temp_lineage(edit: impl FnOnce(String) -> String) -> (tempfile::TempDir, PathBuf) {
+pub(crate) fn temp_lineage(edit: impl FnOnce(String) -> String) -> (tempfile::TempDir, PathBuf) {
     let tmp = tempfile::tempdir().expect("tempdir");
     let dir = tmp.path();
     std::fs::create_dir_all(dir.join("meshes")).expect("mkdir");
@@ -374,7 +374,7 @@ fn temp_lineage(edit: impl FnOnce(String) -> String) -> (tempfile::TempDir, Path
     (tmp, path)
 }
 
-fn expect_generated_failure(name: &str, tmp: &tempfile::TempDir, lineage: &Path, code: u8) {
+pub(crate) fn expect_generated_failure(name: &str, tmp: &tempfile::TempDir, lineage: &Path, code: u8) {
     let lineage = lineage.to_str().expect("utf-8");
     expect_failure(lineage, name, code, &[], Some(tmp.path()));
 }

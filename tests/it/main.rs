@@ -3,6 +3,7 @@
 mod cli;
 mod corpus;
 mod genetics;
+mod hostile;
 mod kill;
 mod mesh;
 mod ownership;
