@@ -27,7 +27,7 @@
 //!   founders, so editing one founder then changes every individual of its
 //!   sex; that is correct, not a missed optimisation.
 //! - **Where output goes.** Lineage `L` (its `[lineage] name`) is built into
-//!   `OUT/L/` with the atomic staging folder `OUT/.L.kindred-staging`, and
+//!   `OUT/L/` (locked by `OUT/.L.kindred-lock`, as `run` does), and
 //!   its status into `OUT/L.status.json` (written atomically): `lineage`,
 //!   `file`, `state` (`ok` or `error`), `message`, `started`, `finished` (RFC
 //!   3339, UTC), `seconds`, `individuals`, `written`, `reused` (null on
@@ -43,7 +43,8 @@
 //! - **Failures.** A bad input is logged on one line (`[watch] L: error:
 //!   ...`) and written to the status file; the last good output of `L`
 //!   stays as it was (builds are atomic) and the daemon keeps running. Only
-//!   a drop folder that cannot be watched stops it.
+//!   a drop folder that cannot be watched stops it; one deleted and recreated
+//!   is watched again. An `--out` that is or holds the drop folder is refused.
 //! - **Shutdown.** When `shutdown` becomes true (the binary sets it on
 //!   SIGINT / SIGTERM) the daemon finishes the build in progress, if any,
 //!   starts no other and returns `Ok`: no staging folder is left.
