@@ -101,19 +101,19 @@ pub fn load_assets_with(
     let mut problems: Vec<MeshProblem> = Vec::new();
     let mut warnings: Vec<Problem> = Vec::new();
     let founders: Vec<usize> = lineage.pedigree.founders().collect();
-    let mut read_once: BTreeMap<PathBuf, std::result::Result<MeshFile, GlbError>> =
-        BTreeMap::new();
+    let mut read_once: BTreeMap<PathBuf, std::result::Result<MeshFile, GlbError>> = BTreeMap::new();
     let mut read =
         |file: &FileRef, field: String, problems: &mut Vec<MeshProblem>| -> Option<MeshFile> {
-            let result = read_once.entry(file.path.clone()).or_insert_with(|| {
-                let read = read_glb(&file.path);
-                if let Ok(mesh) = &read {
-                    warnings.extend(mesh.warnings.iter().map(|w| {
-                        file.problem(&field, format!("{}: {w}", file.path.display()))
-                    }));
-                }
-                read
-            });
+            let result =
+                read_once.entry(file.path.clone()).or_insert_with(|| {
+                    let read = read_glb(&file.path);
+                    if let Ok(mesh) = &read {
+                        warnings.extend(mesh.warnings.iter().map(|w| {
+                            file.problem(&field, format!("{}: {w}", file.path.display()))
+                        }));
+                    }
+                    read
+                });
             match result.clone() {
                 Ok(mesh) => Some(mesh),
                 Err(e) => {

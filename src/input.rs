@@ -121,7 +121,10 @@ mod tests {
         assert!(e.message().contains("symlink loop"), "{}", e.message());
         let big = dir.path().join("big");
         std::fs::write(&big, [0u8; 101]).expect("write");
-        assert!(matches!(read_limited(&big, 100), Err(ReadError::TooBig(101, 100))));
+        assert!(matches!(
+            read_limited(&big, 100),
+            Err(ReadError::TooBig(101, 100))
+        ));
         assert_eq!(read_limited(&big, 101).expect("fits").len(), 101);
     }
 }

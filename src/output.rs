@@ -188,7 +188,7 @@ mod tests {
         let target = dir.path().join("art");
         fs::create_dir_all(&target).expect("mkdir");
         fs::write(target.join("sculpt.blend"), b"precious").expect("write");
-        let err = claim(&target, dir.path()).err().expect("refused");
+        let err = claim(&target, dir.path()).expect_err("refused");
         assert!(err.to_string().contains("not empty"), "{err}");
         assert_eq!(
             fs::read(target.join("sculpt.blend")).expect("kept"),

@@ -651,7 +651,8 @@ impl<'a> Daemon<'a> {
             progress: false,
         };
         // The same lock as `kindred run`: a manual run of this output waits.
-        let claim = match Claim::take(&options.out, lineage, &mut |m| log(&format!("{name}: {m}"))) {
+        let claim = match Claim::take(&options.out, lineage, &mut |m| log(&format!("{name}: {m}")))
+        {
             Ok(c) => c,
             Err(e) => return Outcome::Failed(e, Some(name)),
         };
@@ -860,8 +861,7 @@ fn raw_inputs(path: &Path) -> Option<Vec<PathBuf>> {
     region_weights(&table, &base, &mut out);
     if let Some(r) = string(mesh.and_then(|m| m.get("regions"))) {
         let regions = base.join(r);
-        if let Some(t) = raw_text(&regions).and_then(|s| s.parse::<toml::Table>().ok())
-        {
+        if let Some(t) = raw_text(&regions).and_then(|s| s.parse::<toml::Table>().ok()) {
             let rbase = regions.parent().unwrap_or(Path::new("")).to_path_buf();
             region_weights(&t, &rbase, &mut out);
         }

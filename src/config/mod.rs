@@ -28,8 +28,8 @@ use crate::lineage::{
     RegionSource,
 };
 use crate::paths::absolute;
-use lines::LineIndex;
 use crate::seed::rng_for;
+use lines::LineIndex;
 
 pub use genome::{DEFAULT_GENOME, MAX_GENES, MAX_LENGTH_CM, parse_genome};
 

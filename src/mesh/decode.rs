@@ -20,8 +20,8 @@ use std::collections::BTreeMap;
 
 use glam::Vec3;
 
-use super::glb::{GlbError, MAX_VERTICES};
 use super::Primitive;
+use super::glb::{GlbError, MAX_VERTICES};
 
 /// The most bytes the decoded vertex data of one mesh may take (positions,
 /// normals, UVs and indices over all primitives, shared accessors counted
@@ -208,17 +208,11 @@ pub(super) fn dropped(document: &gltf::Document, mesh: &gltf::Mesh<'_>) -> Vec<S
         ));
     }
     let skinned = mesh.primitives().any(|p| {
-        p.attributes().any(|(s, _)| {
-            matches!(
-                s,
-                gltf::Semantic::Joints(_) | gltf::Semantic::Weights(_)
-            )
-        })
+        p.attributes()
+            .any(|(s, _)| matches!(s, gltf::Semantic::Joints(_) | gltf::Semantic::Weights(_)))
     });
     if skinned {
-        out.push(
-            "its primitives have JOINTS/WEIGHTS (skinning), which kindred drops".to_string(),
-        );
+        out.push("its primitives have JOINTS/WEIGHTS (skinning), which kindred drops".to_string());
     }
     let animations = document.animations().count();
     if animations > 0 {

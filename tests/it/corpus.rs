@@ -171,7 +171,10 @@ fn synthetic_meshes() -> BTreeMap<&'static str, Vec<u8>> {
             j["accessors"][0]["min"] = serde_json::json!([0.0, 0.0, 0.0]);
             j["accessors"][0]["max"] = serde_json::json!([0.0, 0.0, 0.0]);
             let p = &mut j["meshes"][0]["primitives"][0];
-            p["attributes"].as_object_mut().expect("attributes").retain(|k, _| k == "POSITION");
+            p["attributes"]
+                .as_object_mut()
+                .expect("attributes")
+                .retain(|k, _| k == "POSITION");
             p.as_object_mut().expect("primitive").remove("indices");
         }),
     );
@@ -215,7 +218,13 @@ fn good_output() -> (tempfile::TempDir, PathBuf, BTreeMap<PathBuf, Vec<u8>>) {
 /// Runs `run` and `check` on a corpus lineage (relative to the repository)
 /// and checks the goldens `expected/<name>.{run,check}.txt`, the exit code,
 /// that the previous output is untouched and that no staging folder is left.
-pub(crate) fn expect_failure(lineage: &str, name: &str, code: u8, extra: &[&str], scrub: Option<&Path>) {
+pub(crate) fn expect_failure(
+    lineage: &str,
+    name: &str,
+    code: u8,
+    extra: &[&str],
+    scrub: Option<&Path>,
+) {
     let (tmp, out, before) = good_output();
     let out_s = out.to_str().expect("utf-8 temp path");
     // Machine-specific folders (a symlink's target is shown resolved) become
@@ -374,7 +383,12 @@ pub(crate) fn temp_lineage(edit: impl FnOnce(String) -> String) -> (tempfile::Te
     (tmp, path)
 }
 
-pub(crate) fn expect_generated_failure(name: &str, tmp: &tempfile::TempDir, lineage: &Path, code: u8) {
+pub(crate) fn expect_generated_failure(
+    name: &str,
+    tmp: &tempfile::TempDir,
+    lineage: &Path,
+    code: u8,
+) {
     let lineage = lineage.to_str().expect("utf-8");
     expect_failure(lineage, name, code, &[], Some(tmp.path()));
 }

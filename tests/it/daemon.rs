@@ -144,7 +144,9 @@ fn hostile_files_in_a_watched_folder_under_1_gib_leave_the_daemon_serving() {
     assert!(status.success());
     let mut daemon = watch(&drop, Some(ONE_GIB), &[]);
     let lineage = drop.dir().join("good.toml");
-    let mut build = drop.wait(&mut daemon, 0, "ok", "")["build"].as_u64().expect("n");
+    let mut build = drop.wait(&mut daemon, 0, "ok", "")["build"]
+        .as_u64()
+        .expect("n");
     let good_output = snapshot(&drop.out().join("good"));
     for (edit, needle) in [
         (
@@ -168,7 +170,9 @@ fn hostile_files_in_a_watched_folder_under_1_gib_leave_the_daemon_serving() {
 fn a_drop_folder_deleted_and_recreated_is_watched_again() {
     let drop = DropDir::new();
     let mut daemon = watch(&drop, None, &[]);
-    let build = drop.wait(&mut daemon, 0, "ok", "")["build"].as_u64().expect("n");
+    let build = drop.wait(&mut daemon, 0, "ok", "")["build"]
+        .as_u64()
+        .expect("n");
     fs::remove_dir_all(drop.dir()).expect("rm");
     drop.wait(&mut daemon, build, "error", "was removed");
     // Give the daemon a moment to see the folder gone before it is back.
@@ -176,7 +180,9 @@ fn a_drop_folder_deleted_and_recreated_is_watched_again() {
     drop.fill();
     // The status said "was removed": any ok status now is a new build (its
     // count starts again with the lineage's new entry).
-    let build = drop.wait(&mut daemon, 0, "ok", "")["build"].as_u64().expect("n");
+    let build = drop.wait(&mut daemon, 0, "ok", "")["build"]
+        .as_u64()
+        .expect("n");
     // And it keeps following edits.
     fs::write(
         drop.dir().join("good.toml"),
@@ -184,10 +190,9 @@ fn a_drop_folder_deleted_and_recreated_is_watched_again() {
     )
     .expect("edit");
     drop.wait(&mut daemon, build, "ok", "");
-    let manifest: serde_json::Value = serde_json::from_slice(
-        &fs::read(drop.out().join("good/manifest.json")).expect("manifest"),
-    )
-    .expect("json");
+    let manifest: serde_json::Value =
+        serde_json::from_slice(&fs::read(drop.out().join("good/manifest.json")).expect("manifest"))
+            .expect("json");
     assert_eq!(manifest["seed"], 9);
     assert_eq!(terminate(daemon), Some(0));
 }
@@ -221,7 +226,12 @@ fn an_output_that_is_or_holds_the_drop_folder_is_refused() {
             .wait_with_output()
             .map(|o| String::from_utf8_lossy(&o.stderr).into_owned())
             .unwrap_or_default();
-        assert_eq!(code, Some(i32::from(exit::USAGE)), "{}: {stderr}", out.display());
+        assert_eq!(
+            code,
+            Some(i32::from(exit::USAGE)),
+            "{}: {stderr}",
+            out.display()
+        );
         assert!(stderr.contains("would never build"), "{stderr}");
     }
 }
@@ -235,7 +245,11 @@ fn a_lineage_file_renamed_to_an_earlier_name_keeps_an_ok_status() {
     let start = Instant::now();
     loop {
         let s = drop.status().expect("status");
-        if s["file"].as_str().is_some_and(|f| f.ends_with("a_good.toml")) && s["state"] == "ok" {
+        if s["file"]
+            .as_str()
+            .is_some_and(|f| f.ends_with("a_good.toml"))
+            && s["state"] == "ok"
+        {
             break;
         }
         assert!(start.elapsed() < TIMEOUT, "status: {s}");
@@ -245,7 +259,12 @@ fn a_lineage_file_renamed_to_an_earlier_name_keeps_an_ok_status() {
     std::thread::sleep(Duration::from_millis(1000));
     let s = drop.status().expect("status");
     assert_eq!(s["state"], "ok", "{s}");
-    assert!(s["file"].as_str().is_some_and(|f| f.ends_with("a_good.toml")), "{s}");
+    assert!(
+        s["file"]
+            .as_str()
+            .is_some_and(|f| f.ends_with("a_good.toml")),
+        "{s}"
+    );
     assert_eq!(terminate(daemon), Some(0));
 }
 
@@ -284,15 +303,26 @@ fn a_manual_run_during_a_daemon_build_waits_its_turn() {
         alone(&manual, drop.tmp.path()),
     ];
     let mut daemon = watch(&drop, None, &[]);
-    let mut build = drop.wait(&mut daemon, 0, "ok", "")["build"].as_u64().expect("n");
+    let mut build = drop.wait(&mut daemon, 0, "ok", "")["build"]
+        .as_u64()
+        .expect("n");
     let target = drop.out().join("good");
     let mut ends = [0usize; 2];
     let mut waited = 0;
     for round in 0..10 {
         // An edit the daemon rebuilds and a manual run of the same output at
         // about the same moment, in either order.
-        let seed = if round % 2 == 0 { "seed = 7 " } else { "seed = 7" };
-        let edit = || fs::write(drop.dir().join("good.toml"), good().replace("seed = 7", seed));
+        let seed = if round % 2 == 0 {
+            "seed = 7 "
+        } else {
+            "seed = 7"
+        };
+        let edit = || {
+            fs::write(
+                drop.dir().join("good.toml"),
+                good().replace("seed = 7", seed),
+            )
+        };
         if round % 2 == 1 {
             edit().expect("edit");
             std::thread::sleep(Duration::from_millis(60));
@@ -312,7 +342,9 @@ fn a_manual_run_during_a_daemon_build_waits_its_turn() {
         let stderr = String::from_utf8_lossy(&o.stderr);
         assert_eq!(o.status.code(), Some(0), "{stderr}");
         waited += usize::from(stderr.contains("waiting for another kindred build"));
-        build = drop.wait(&mut daemon, build, "ok", "")["build"].as_u64().expect("n");
+        build = drop.wait(&mut daemon, build, "ok", "")["build"]
+            .as_u64()
+            .expect("n");
         let now = snapshot(&target);
         let which = expected
             .iter()

@@ -177,14 +177,17 @@ fn a_symlink_loop_is_called_a_loop() {
 /// prints the first 50 and counts the rest.
 fn many(kind: &str, n: usize) -> String {
     let colour = r#"colour = { skin_1 = ["A", "a"], skin_2 = ["B", "b"], eye_1 = ["E", "e"], eye_2 = ["F", "f"] }"#;
-    let founder = |id: &str, sex: &str| format!("[[founder]]\nid = \"{id}\"\nsex = \"{sex}\"\n{colour}\n");
+    let founder =
+        |id: &str, sex: &str| format!("[[founder]]\nid = \"{id}\"\nsex = \"{sex}\"\n{colour}\n");
     let mut t = format!("[lineage]\nname = \"{kind}\"\nseed = 1\n");
     match kind {
         "cycle" => {
             t += &founder("eve", "female");
             for i in 0..n {
                 let father = if i == 0 { n - 1 } else { i - 1 };
-                t += &format!("[[couple]]\nfather = \"c{father}\"\nmother = \"eve\"\nchildren = [{{ id = \"c{i}\", sex = \"male\" }}]\n");
+                t += &format!(
+                    "[[couple]]\nfather = \"c{father}\"\nmother = \"eve\"\nchildren = [{{ id = \"c{i}\", sex = \"male\" }}]\n"
+                );
             }
         }
         "unknown" => {
@@ -202,8 +205,14 @@ fn many(kind: &str, n: usize) -> String {
             }
         }
         "landmarks" => {
-            t += &founder("adam", "male").replace("[[founder]]\n", "[[founder]]\nmesh = \"meshes/a_male.glb\"\n");
-            t += &founder("eve", "female").replace("[[founder]]\n", "[[founder]]\nmesh = \"meshes/b_female.glb\"\n");
+            t += &founder("adam", "male").replace(
+                "[[founder]]\n",
+                "[[founder]]\nmesh = \"meshes/a_male.glb\"\n",
+            );
+            t += &founder("eve", "female").replace(
+                "[[founder]]\n",
+                "[[founder]]\nmesh = \"meshes/b_female.glb\"\n",
+            );
             t += "[region.nose_width]\nradius = 1.0\nlandmarks = [\n";
             for i in 0..n {
                 t += &format!("  {{ vertex = {} }},\n", 1000 + i);
@@ -228,7 +237,12 @@ fn thousands_of_problems_are_printed_50_then_counted() {
         let r = kindred(&["check", s(&path)]);
         assert_eq!(r.code, i32::from(LINEAGE), "{kind}: {}", r.stderr);
         let lines: Vec<&str> = r.stderr.lines().collect();
-        assert_eq!(lines.len(), 51, "{kind}: {}", &r.stderr[..r.stderr.len().min(2000)]);
+        assert_eq!(
+            lines.len(),
+            51,
+            "{kind}: {}",
+            &r.stderr[..r.stderr.len().min(2000)]
+        );
         assert_eq!(
             lines[50],
             format!(
@@ -247,7 +261,9 @@ fn a_valid_lineage_of_many_founders_married_to_one_checks() {
             "[lineage]\nname = \"married\"\nseed = 1\ngenome = \"one_gene.toml\"\n[[founder]]\nid = \"adam\"\nsex = \"male\"\n",
         );
         for i in 0..20_000 {
-            t += &format!("[[founder]]\nid = \"w{i}\"\nsex = \"female\"\n[[couple]]\nfather = \"adam\"\nmother = \"w{i}\"\n");
+            t += &format!(
+                "[[founder]]\nid = \"w{i}\"\nsex = \"female\"\n[[couple]]\nfather = \"adam\"\nmother = \"w{i}\"\n"
+            );
         }
         t
     });
@@ -323,7 +339,11 @@ fn a_panic_is_an_internal_error_with_exit_1() {
         .output()
         .expect("runs");
     let stderr = String::from_utf8_lossy(&output.stderr);
-    assert_eq!(output.status.code(), Some(i32::from(exit::INTERNAL)), "{stderr}");
+    assert_eq!(
+        output.status.code(),
+        Some(i32::from(exit::INTERNAL)),
+        "{stderr}"
+    );
     assert!(
         stderr.starts_with("error: internal error: ") && stderr.contains("please report it"),
         "{stderr}"

@@ -26,7 +26,11 @@ fn project() -> (tempfile::TempDir, PathBuf) {
         )
         .expect("copy mesh");
     }
-    fs::copy(root().join("tests/corpus/good.toml"), proj.join("good.toml")).expect("copy");
+    fs::copy(
+        root().join("tests/corpus/good.toml"),
+        proj.join("good.toml"),
+    )
+    .expect("copy");
     fs::write(proj.join("notes.txt"), "my notes").expect("notes");
     (tmp, proj)
 }
@@ -47,13 +51,18 @@ fn a_folder_with_a_manifest_json_of_its_own_is_not_replaced() {
     let r = kindred(&["run", "-q", s(&lineage), "--out", s(&web)]);
     assert_eq!(r.code, i32::from(exit::USAGE), "{}", r.stderr);
     assert!(
-        r.stderr.contains("is not a kindred output (it has no .kindred-output marker)")
+        r.stderr
+            .contains("is not a kindred output (it has no .kindred-output marker)")
             && r.stderr.contains("choose another --out"),
         "{}",
         r.stderr
     );
     assert!(snapshot(&web) == before, "the folder is untouched");
-    assert!(scratch_beside(&web).is_empty(), "{:?}", scratch_beside(&web));
+    assert!(
+        scratch_beside(&web).is_empty(),
+        "{:?}",
+        scratch_beside(&web)
+    );
 }
 
 #[test]
@@ -110,17 +119,28 @@ fn a_symlinked_out_stays_a_symlink_and_its_target_gets_the_new_output() {
     fs::create_dir_all(&real).expect("mkdir");
     for seed in ["7", "8"] {
         let text = fs::read_to_string(&lineage).expect("read");
-        fs::write(&lineage, text.replace("seed = 7", &format!("seed = {seed}"))).expect("w");
+        fs::write(
+            &lineage,
+            text.replace("seed = 7", &format!("seed = {seed}")),
+        )
+        .expect("w");
         let r = kindred(&["run", "-q", s(&lineage), "--out", s(&link)]);
         assert_eq!(r.code, 0, "{}", r.stderr);
         assert!(
-            fs::symlink_metadata(&link).expect("link").file_type().is_symlink(),
+            fs::symlink_metadata(&link)
+                .expect("link")
+                .file_type()
+                .is_symlink(),
             "--out stays a symlink"
         );
         let manifest: serde_json::Value =
             serde_json::from_slice(&fs::read(real.join("manifest.json")).expect("manifest"))
                 .expect("json");
-        assert_eq!(manifest["seed"].to_string(), seed, "the target has the new output");
+        assert_eq!(
+            manifest["seed"].to_string(),
+            seed,
+            "the target has the new output"
+        );
         fs::write(&lineage, text).expect("restore");
     }
 }
@@ -165,8 +185,15 @@ impl ReadOnly {
 
 impl Drop for ReadOnly {
     fn drop(&mut self) {
-        let (cmd, arg) = if self.1 { ("chattr", "-i") } else { ("chmod", "755") };
-        let _ = std::process::Command::new(cmd).arg(arg).arg(&self.0).status();
+        let (cmd, arg) = if self.1 {
+            ("chattr", "-i")
+        } else {
+            ("chmod", "755")
+        };
+        let _ = std::process::Command::new(cmd)
+            .arg(arg)
+            .arg(&self.0)
+            .status();
     }
 }
 
@@ -183,7 +210,11 @@ fn a_read_only_output_folder_is_refused_up_front_and_leaves_nothing() {
         let r = kindred(&["run", "-q", s(&lineage), "--out", s(&out)]);
         assert_eq!(r.code, i32::from(exit::IO), "{}", r.stderr);
         assert!(r.stderr.contains("is read-only"), "{}", r.stderr);
-        assert!(scratch_beside(&out).is_empty(), "{:?}", scratch_beside(&out));
+        assert!(
+            scratch_beside(&out).is_empty(),
+            "{:?}",
+            scratch_beside(&out)
+        );
     }
     assert!(snapshot(&out) == before);
     // And the next run works as usual.
@@ -214,7 +245,10 @@ fn an_output_of_an_older_kindred_is_taken_over_and_a_foreign_file_in_it_is_not()
         "{}",
         r.stderr
     );
-    assert_eq!(fs::read(out.join("individuals/sketch.png")).expect("kept"), b"mine");
+    assert_eq!(
+        fs::read(out.join("individuals/sketch.png")).expect("kept"),
+        b"mine"
+    );
 }
 
 /// One lineage variant (name and seed) in `dir`, sharing the corpus meshes.
@@ -284,7 +318,11 @@ fn twenty_concurrent_runs_of_one_output_end_as_one_complete_run() {
             )
         });
         ends[which] += 1;
-        assert!(scratch_beside(&out).is_empty(), "{:?}", scratch_beside(&out));
+        assert!(
+            scratch_beside(&out).is_empty(),
+            "{:?}",
+            scratch_beside(&out)
+        );
     }
     eprintln!(
         "20 concurrent runs x 3 rounds: {ok} exit 0, {refused} refused, {waited} waited; end states: {} left/seed 7, {} right/seed 8",
