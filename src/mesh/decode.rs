@@ -14,7 +14,7 @@
 //! beyond [`MAX_COORDINATE`] (sums of such positions overflow the averages
 //! into NaN vertices). What kindred reads but does not carry into the
 //! individuals (skins, joints and weights, animations, morph targets, node
-//! transforms) is listed by [`dropped`] for `check` and `run` to warn about.
+//! transforms) is listed by `dropped` for `check` and `run` to warn about.
 
 use std::collections::BTreeMap;
 
