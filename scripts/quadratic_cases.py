@@ -7,7 +7,9 @@ was quadratic in the number of problems) into a folder, for timing
   unknown.toml      200,000 unknown genes (in [dominance])
   couples.toml      200,000 duplicate couples
   landmarks.toml    80,000 landmarks out of range
-  married.toml      a valid lineage: 50,000 founders married to one
+  married.toml      a valid lineage: 50,000 founders married to one (one shape
+                    gene, so the founders stay under the 65,535-allele limit)
+  married_meshes.toml  the same with every founder naming one of two meshes
 
 Usage: scripts/quadratic_cases.py OUT_DIR   (meshes are copied from tests/corpus)
 """
@@ -80,6 +82,9 @@ def main(dest):
     for i in range(n):
         t.append(f'[[couple]]\nfather = "adam"\nmother = "w{i}"\n')
     write(dest, "married.toml", t)
+    meshes = "".join(t).replace('sex = "female"\n', 'sex = "female"\nmesh = "meshes/b_female.glb"\n')
+    meshes = meshes.replace('sex = "male"\n', 'sex = "male"\nmesh = "meshes/a_male.glb"\n')
+    write(dest, "married_meshes.toml", [meshes])
 
 
 def write(dest, name, parts):
