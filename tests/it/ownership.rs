@@ -68,6 +68,13 @@ fn a_folder_with_a_manifest_json_of_its_own_is_not_replaced() {
 #[test]
 fn the_lineages_own_folder_is_never_the_output() {
     let (_tmp, proj) = project();
+    // As in the issue: the project also holds a manifest.json (of a web
+    // viewer, say), which once made it look like kindred's output.
+    fs::write(
+        proj.join("manifest.json"),
+        "{\n  \"format\": \"kindred.manifest\"\n}\n",
+    )
+    .expect("manifest");
     let before = snapshot(&proj);
     let lineage = proj.join("good.toml");
     // --out the lineage's folder, and --out a folder above it.
