@@ -18,6 +18,7 @@ use glam::Vec3;
 use rayon::prelude::*;
 use serde_json::{Value, json};
 
+use crate::claim::Claim;
 use crate::describe::{express, genotype_json, phenotype_json};
 use crate::error::{Error, Problem, Result};
 use crate::genetics::expression::Phenotype;
@@ -57,6 +58,8 @@ pub struct BuildReport {
     pub reused: usize,
     /// Wall time.
     pub seconds: f64,
+    /// What the meshes hold that kindred dropped (see [`Assets::warnings`]).
+    pub warnings: Vec<Problem>,
 }
 
 /// The founder meshes of a lineage, read and checked.
@@ -67,6 +70,9 @@ pub struct Assets {
     pub female_average: Option<MeshFile>,
     /// Given male average.
     pub male_average: Option<MeshFile>,
+    /// What the files hold that kindred drops (skins, morph targets...),
+    /// once per file, placed where the file is first named.
+    pub warnings: Vec<Problem>,
 }
 
 /// A founder mesh that could not be read, with whether it looked incomplete
@@ -86,26 +92,35 @@ pub fn load_assets(lineage: &Lineage) -> std::result::Result<Assets, Vec<MeshPro
 }
 
 /// [`load_assets`] with the GLB reader given, so that a caller (the watch
-/// daemon) can reuse meshes it read before and that did not change.
+/// daemon) can reuse meshes it read before and that did not change. Each
+/// file is read once, however many founders name it.
 pub fn load_assets_with(
     lineage: &Lineage,
     read_glb: &mut dyn FnMut(&Path) -> std::result::Result<MeshFile, GlbError>,
 ) -> std::result::Result<Assets, Vec<MeshProblem>> {
     let mut problems: Vec<MeshProblem> = Vec::new();
+    let mut warnings: Vec<Problem> = Vec::new();
     let founders: Vec<usize> = lineage.pedigree.founders().collect();
+    let mut read_once: BTreeMap<PathBuf, std::result::Result<MeshFile, GlbError>> = BTreeMap::new();
     let mut read =
         |file: &FileRef, field: String, problems: &mut Vec<MeshProblem>| -> Option<MeshFile> {
-            match read_glb(&file.path) {
+            let result =
+                read_once.entry(file.path.clone()).or_insert_with(|| {
+                    let read = read_glb(&file.path);
+                    if let Ok(mesh) = &read {
+                        warnings.extend(mesh.warnings.iter().map(|w| {
+                            file.problem(&field, format!("{}: {w}", file.path.display()))
+                        }));
+                    }
+                    read
+                });
+            match result.clone() {
                 Ok(mesh) => Some(mesh),
                 Err(e) => {
                     let incomplete = matches!(e, GlbError::Incomplete(_));
-                    let message = if file.path.exists() {
-                        format!("{}: {}", file.path.display(), e.message())
-                    } else {
-                        format!(
-                            "{} does not exist; check the path (relative to the lineage file)",
-                            file.path.display()
-                        )
+                    let message = match &e {
+                        GlbError::Unreadable(m) => format!("{} {m}", file.path.display()),
+                        _ => format!("{}: {}", file.path.display(), e.message()),
                     };
                     problems.push(MeshProblem {
                         problem: file.problem(field, message),
@@ -203,6 +218,7 @@ pub fn load_assets_with(
         founders: meshes.into_iter().flatten().collect(),
         female_average,
         male_average,
+        warnings,
     })
 }
 
@@ -244,13 +260,27 @@ struct Details {
     colours: Vec<(usize, [f32; 4])>,
 }
 
-/// Builds the output folder of a lineage.
+/// Claims `options.out` (ownership and lock, see [`crate::claim`]) and
+/// builds the output folder of a lineage into it.
 pub fn build(lineage: &Lineage, model: &Model, options: &BuildOptions) -> Result<BuildReport> {
+    let claim = Claim::take(&options.out, lineage, &mut |m| eprintln!("{m}"))?;
+    build_claimed(lineage, model, &claim, options)
+}
+
+/// Builds the output folder of a lineage into an output folder already
+/// claimed (callers claim first, so that a refused folder or a wait happens
+/// before the meshes are read).
+pub fn build_claimed(
+    lineage: &Lineage,
+    model: &Model,
+    claim: &Claim,
+    options: &BuildOptions,
+) -> Result<BuildReport> {
     let started = Instant::now();
     let family = lineage.breed();
     let positions = layout(&lineage.pedigree);
-    let staging = Staging::begin(&options.out)?;
-    let previous = previous_fingerprints(&options.out);
+    let staging = Staging::begin(claim)?;
+    let previous = previous_fingerprints(claim.target());
 
     let global = model_fingerprint(lineage, model);
     let founder_prints: Vec<u64> = lineage
@@ -262,14 +292,11 @@ pub fn build(lineage: &Lineage, model: &Model, options: &BuildOptions) -> Result
         .map(|p| job(lineage, model, &family, p, global, &founder_prints))
         .collect();
 
-    let threads = options
-        .jobs
-        .unwrap_or_else(|| std::thread::available_parallelism().map_or(1, |n| n.get()))
-        .max(1);
+    let threads = worker_threads(options.jobs)?;
     let pool = rayon::ThreadPoolBuilder::new()
         .num_threads(threads)
         .build()
-        .map_err(|e| Error::Usage(format!("cannot start {threads} worker threads: {e}")))?;
+        .map_err(|e| Error::System(format!("cannot start {threads} worker threads: {e}")))?;
     let bar = progress_bar(options.progress, jobs.len() as u64);
     let results: Vec<Result<bool>> = pool.install(|| {
         jobs.par_iter()
@@ -314,7 +341,35 @@ pub fn build(lineage: &Lineage, model: &Model, options: &BuildOptions) -> Result
         written: jobs.len() - reused,
         reused,
         seconds: started.elapsed().as_secs_f64(),
+        warnings: Vec::new(),
     })
+}
+
+/// Available cores (1 when unknown).
+fn cores() -> usize {
+    std::thread::available_parallelism().map_or(1, |n| n.get())
+}
+
+/// How many `--jobs` a build may ask for: more threads than this only wait
+/// on each other (and thousands of them take longer to start than to work).
+pub fn max_jobs() -> usize {
+    4 * cores()
+}
+
+/// The worker threads for `--jobs` (`None`: one per core), refused when 0
+/// or over [`max_jobs`].
+pub fn worker_threads(jobs: Option<usize>) -> Result<usize> {
+    match jobs {
+        None => Ok(cores()),
+        Some(0) => Err(Error::Usage("--jobs must be at least 1".into())),
+        Some(n) if n > max_jobs() => Err(Error::Usage(format!(
+            "--jobs {n} is more than {} (4 per core on this machine's {} cores); ask for at most {}, or leave --jobs out for one per core",
+            max_jobs(),
+            cores(),
+            max_jobs()
+        ))),
+        Some(n) => Ok(n),
+    }
 }
 
 fn progress_bar(enabled: bool, len: u64) -> Option<indicatif::ProgressBar> {

@@ -27,7 +27,7 @@
 //!   founders, so editing one founder then changes every individual of its
 //!   sex; that is correct, not a missed optimisation.
 //! - **Where output goes.** Lineage `L` (its `[lineage] name`) is built into
-//!   `OUT/L/` with the atomic staging folder `OUT/.L.kindred-staging`, and
+//!   `OUT/L/` (locked by `OUT/.L.kindred-lock`, as `run` does), and
 //!   its status into `OUT/L.status.json` (written atomically): `lineage`,
 //!   `file`, `state` (`ok` or `error`), `message`, `started`, `finished` (RFC
 //!   3339, UTC), `seconds`, `individuals`, `written`, `reused` (null on
@@ -43,7 +43,8 @@
 //! - **Failures.** A bad input is logged on one line (`[watch] L: error:
 //!   ...`) and written to the status file; the last good output of `L`
 //!   stays as it was (builds are atomic) and the daemon keeps running. Only
-//!   a drop folder that cannot be watched stops it.
+//!   a drop folder that cannot be watched stops it; one deleted and recreated
+//!   is watched again. An `--out` that is or holds the drop folder is refused.
 //! - **Shutdown.** When `shutdown` becomes true (the binary sets it on
 //!   SIGINT / SIGTERM) the daemon finishes the build in progress, if any,
 //!   starts no other and returns `Ok`: no staging folder is left.
@@ -53,7 +54,7 @@
 //! inputs; `--tree` runs Blender in the daemon's thread (builds wait for it).
 
 use std::collections::{BTreeMap, BTreeSet};
-use std::path::{Component, Path, PathBuf};
+use std::path::{Path, PathBuf};
 use std::sync::atomic::{AtomicBool, Ordering};
 use std::sync::mpsc;
 use std::time::{Duration, Instant, SystemTime};
@@ -65,14 +66,17 @@ use notify_debouncer_full::{
 use serde_json::{Value, json};
 
 use crate::build::{
-    Assets, BuildOptions, BuildReport, MeshProblem, build, load_assets_with, mesh_error, model,
+    Assets, BuildOptions, BuildReport, MeshProblem, build_claimed, load_assets_with, mesh_error,
+    model,
 };
+use crate::claim::Claim;
 use crate::config;
 use crate::error::{Error, Result};
-use crate::lineage::{Lineage, RegionSource};
+use crate::lineage::Lineage;
 use crate::mesh::MeshFile;
 use crate::mesh::glb;
 use crate::output::{is_scratch, write_atomic};
+use crate::paths::absolute;
 
 /// Default debounce delay: a burst of events ends after this much quiet.
 pub const DEFAULT_DEBOUNCE: Duration = Duration::from_millis(50);
@@ -137,6 +141,30 @@ impl Watcher {
             Watcher::Poll(d) => d.watch(path, RecursiveMode::Recursive),
         }
     }
+
+    /// Watches `path` again after it was deleted and recreated: the OS
+    /// dropped its watch with the folder.
+    fn rearm(&mut self, path: &Path) -> notify::Result<()> {
+        let _ = match self {
+            Watcher::Native(d) => d.unwatch(path),
+            Watcher::Poll(d) => d.unwatch(path),
+        };
+        self.watch(path)
+    }
+}
+
+/// Refuses an output folder that is the drop folder or holds it: events
+/// under the output are ignored, so such a daemon would never build.
+fn refuse_output_around_drop(options: &WatchOptions, out: &Path) -> Result<()> {
+    let real = |p: &Path| std::fs::canonicalize(p).unwrap_or_else(|_| absolute(p));
+    if real(&options.drop_dir).starts_with(real(out)) {
+        return Err(Error::Usage(format!(
+            "the output {} is the drop folder {} or holds it; the daemon ignores events under its output, so it would never build: choose an --out outside the drop folder (or leave it out for DROP_DIR/out)",
+            out.display(),
+            options.drop_dir.display()
+        )));
+    }
+    Ok(())
 }
 
 /// Watches the drop folder until `shutdown` is set. Returns an error only
@@ -149,10 +177,9 @@ pub fn watch(options: &WatchOptions, shutdown: &AtomicBool) -> Result<()> {
             options.drop_dir.display()
         )));
     }
-    if options.jobs == Some(0) {
-        return Err(Error::Usage("--jobs must be at least 1".into()));
-    }
+    crate::build::worker_threads(options.jobs)?;
     let out = options.out_dir();
+    refuse_output_around_drop(options, &out)?;
     std::fs::create_dir_all(&out).map_err(|e| Error::io("create", &out, e))?;
     if !out.is_dir() {
         return Err(Error::Usage(format!(
@@ -164,7 +191,7 @@ pub fn watch(options: &WatchOptions, shutdown: &AtomicBool) -> Result<()> {
     let (tx, rx) = mpsc::channel::<DebounceEventResult>();
     let config = notify_debouncer_full::Config::default().with_timeout(options.debounce);
     let cannot = |e: notify::Error| {
-        Error::Usage(format!(
+        Error::System(format!(
             "cannot watch {}: {e}; try --poll",
             options.drop_dir.display()
         ))
@@ -197,7 +224,17 @@ pub fn watch(options: &WatchOptions, shutdown: &AtomicBool) -> Result<()> {
     ));
 
     daemon.start(shutdown);
+    let mut armed = true;
     while !shutdown.load(Ordering::SeqCst) {
+        // A deleted drop folder takes its watch with it: watch it again
+        // once it is back, and look at everything in it.
+        if !daemon.drop_abs.is_dir() {
+            armed = false;
+        } else if !armed && watcher.rearm(&daemon.drop_abs).is_ok() {
+            armed = true;
+            log("the drop folder is back; watching it again");
+            daemon.rescan(shutdown);
+        }
         let now = Instant::now();
         let wait = daemon
             .next_retry()
@@ -229,7 +266,7 @@ pub fn watch(options: &WatchOptions, shutdown: &AtomicBool) -> Result<()> {
             }
             Err(mpsc::RecvTimeoutError::Timeout) => {}
             Err(mpsc::RecvTimeoutError::Disconnected) => {
-                return Err(Error::Usage(format!(
+                return Err(Error::System(format!(
                     "the watcher of {} stopped; restart kindred watch",
                     options.drop_dir.display()
                 )));
@@ -424,7 +461,11 @@ impl<'a> Daemon<'a> {
                 }
             }
         }
-        for file in affected {
+        // Removed lineage files first: a file renamed to a name that sorts
+        // earlier then builds after its old name's entry is gone.
+        let (gone, present): (Vec<PathBuf>, Vec<PathBuf>) =
+            affected.into_iter().partition(|f| !f.exists());
+        for file in gone.into_iter().chain(present) {
             if shutdown.load(Ordering::SeqCst) {
                 return;
             }
@@ -498,7 +539,7 @@ impl<'a> Daemon<'a> {
         let loaded = config::load_with(&display, &confined);
         let mut deps: BTreeSet<PathBuf> = BTreeSet::from([file.to_path_buf()]);
         match &loaded {
-            Ok(lineage) => deps.extend(lineage_inputs(lineage)),
+            Ok(lineage) => deps.extend(lineage.inputs()),
             // Read what it names from the raw TOML so that fixing any of
             // them retries; unreadable TOML: keep what it named last time.
             Err(_) => match raw_inputs(&display) {
@@ -604,6 +645,17 @@ impl<'a> Daemon<'a> {
     /// Loads the meshes and builds; waits for files still being written.
     fn build_lineage(&self, lineage: &Lineage, deps: &BTreeSet<PathBuf>) -> Outcome {
         let name = lineage.name.clone();
+        let options = BuildOptions {
+            out: self.out.join(&lineage.name),
+            jobs: self.options.jobs,
+            progress: false,
+        };
+        // The same lock as `kindred run`: a manual run of this output waits.
+        let claim = match Claim::take(&options.out, lineage, &mut |m| log(&format!("{name}: {m}")))
+        {
+            Ok(c) => c,
+            Err(e) => return Outcome::Failed(e, Some(name)),
+        };
         let assets = match self.load_assets(lineage) {
             Ok(a) => a,
             Err(problems) => {
@@ -624,17 +676,8 @@ impl<'a> Daemon<'a> {
                 return Outcome::Failed(mesh_error(problems), Some(name));
             }
         };
-        let built = model(lineage, &assets).and_then(|model| {
-            build(
-                lineage,
-                &model,
-                &BuildOptions {
-                    out: self.out.join(&lineage.name),
-                    jobs: self.options.jobs,
-                    progress: false,
-                },
-            )
-        });
+        let built = model(lineage, &assets)
+            .and_then(|model| build_claimed(lineage, &model, &claim, &options));
         match built {
             Ok(report) => Outcome::Ok(report, name),
             Err(e) => Outcome::Failed(e, Some(name)),
@@ -757,7 +800,7 @@ fn log(line: &str) {
 
 /// Whether a TOML file is a lineage: it has a `[lineage]` table.
 fn is_lineage_file(path: &Path) -> bool {
-    let Ok(text) = std::fs::read_to_string(path) else {
+    let Some(text) = raw_text(path) else {
         return false;
     };
     let header = text.lines().any(|l| {
@@ -771,12 +814,17 @@ fn is_lineage_file(path: &Path) -> bool {
             .is_ok_and(|t| t.get("lineage").is_some_and(toml::Value::is_table))
 }
 
+/// A TOML file's text, read as the loader reads it (a regular file within
+/// the size limit: a FIFO here must not hang the daemon).
+fn raw_text(path: &Path) -> Option<String> {
+    crate::input::read_text_limited(path, config::MAX_TOML_BYTES)
+        .ok()
+        .flatten()
+}
+
 /// The `[lineage] name` of a lineage file, read raw.
 fn raw_name(path: &Path) -> Option<String> {
-    let table = std::fs::read_to_string(path)
-        .ok()?
-        .parse::<toml::Table>()
-        .ok()?;
+    let table = raw_text(path)?.parse::<toml::Table>().ok()?;
     Some(table.get("lineage")?.get("name")?.as_str()?.to_string())
 }
 
@@ -794,10 +842,7 @@ fn safe_name(name: &str) -> Option<String> {
 /// The files a lineage TOML names, read from its raw TOML (so they are known
 /// even when it does not validate). `None` when it does not parse.
 fn raw_inputs(path: &Path) -> Option<Vec<PathBuf>> {
-    let table = std::fs::read_to_string(path)
-        .ok()?
-        .parse::<toml::Table>()
-        .ok()?;
+    let table = raw_text(path)?.parse::<toml::Table>().ok()?;
     let base = path.parent().unwrap_or(Path::new("")).to_path_buf();
     let mut out = Vec::new();
     let string = |v: Option<&toml::Value>| v.and_then(toml::Value::as_str).map(str::to_string);
@@ -816,10 +861,7 @@ fn raw_inputs(path: &Path) -> Option<Vec<PathBuf>> {
     region_weights(&table, &base, &mut out);
     if let Some(r) = string(mesh.and_then(|m| m.get("regions"))) {
         let regions = base.join(r);
-        if let Some(t) = std::fs::read_to_string(&regions)
-            .ok()
-            .and_then(|s| s.parse::<toml::Table>().ok())
-        {
+        if let Some(t) = raw_text(&regions).and_then(|s| s.parse::<toml::Table>().ok()) {
             let rbase = regions.parent().unwrap_or(Path::new("")).to_path_buf();
             region_weights(&t, &rbase, &mut out);
         }
@@ -845,44 +887,6 @@ fn region_weights(table: &toml::Table, base: &Path, out: &mut Vec<PathBuf>) {
             out.push(base.join(w));
         }
     }
-}
-
-/// The files a validated lineage names (meshes, averages, weight maps).
-fn lineage_inputs(lineage: &Lineage) -> Vec<PathBuf> {
-    let mut out: Vec<PathBuf> = lineage.sources.clone();
-    out.extend(lineage.meshes.iter().flatten().map(|f| f.path.clone()));
-    out.extend(
-        [&lineage.mesh.female_average, &lineage.mesh.male_average]
-            .into_iter()
-            .flatten()
-            .map(|f| f.path.clone()),
-    );
-    for r in &lineage.mesh.regions {
-        if let RegionSource::Weights(f) = &r.source {
-            out.push(f.path.clone());
-        }
-    }
-    out
-}
-
-/// An absolute, lexically normalised path (no `.` or `..`; links kept).
-fn absolute(path: &Path) -> PathBuf {
-    let joined = if path.is_absolute() {
-        path.to_path_buf()
-    } else {
-        std::env::current_dir().unwrap_or_default().join(path)
-    };
-    let mut out = PathBuf::new();
-    for c in joined.components() {
-        match c {
-            Component::CurDir => {}
-            Component::ParentDir => {
-                out.pop();
-            }
-            other => out.push(other),
-        }
-    }
-    out
 }
 
 /// `YYYY-MM-DDTHH:MM:SS.mmmZ`.
@@ -919,11 +923,6 @@ mod tests {
         let t = SystemTime::UNIX_EPOCH + Duration::from_millis(1_700_000_000_123);
         assert_eq!(rfc3339(t), "2023-11-14T22:13:20.123Z");
         assert_eq!(rfc3339(SystemTime::UNIX_EPOCH), "1970-01-01T00:00:00.000Z");
-    }
-
-    #[test]
-    fn paths_are_normalised() {
-        assert_eq!(absolute(Path::new("/a/./b/../c")), PathBuf::from("/a/c"));
     }
 
     #[test]

@@ -1,6 +1,7 @@
 //! The mesh side: founder GLBs in, expressed individuals out.
 //!
 //! - [`glb`]: reading and writing GLB files;
+//! - [`decode`]: bounded decoding of a GLB's mesh, and what kindred drops;
 //! - [`diagnostics`]: warnings about zones and founders that would break the surface;
 //! - [`frames`]: similarity frames (where a part of a mesh sits);
 //! - [`topology`]: the shared-topology check across founders;
@@ -13,6 +14,7 @@
 //! Every founder shares one [`Topology`]; a mesh is then just its positions
 //! and normals, concatenated over primitives.
 
+pub mod decode;
 pub mod diagnostics;
 pub mod frames;
 pub mod glb;
@@ -74,4 +76,7 @@ pub struct MeshFile {
     pub positions: Vec<Vec3>,
     /// Normals, when every primitive has them.
     pub normals: Option<Vec<Vec3>>,
+    /// What the file holds that kindred drops (skins, animations, morph
+    /// targets, node transforms), one sentence each.
+    pub warnings: Vec<String>,
 }

@@ -163,6 +163,23 @@ fn synthetic_meshes() -> BTreeMap<&'static str, Vec<u8>> {
                 serde_json::json!("data:application/octet-stream;base64,AAAAAA==");
         }),
     );
+    // A first primitive with no vertices (POSITION count 0, no indices).
+    m.insert(
+        "zero_vertices.glb",
+        patch_json(&a, |j| {
+            j["accessors"][0]["count"] = serde_json::json!(0);
+            j["accessors"][0]["min"] = serde_json::json!([0.0, 0.0, 0.0]);
+            j["accessors"][0]["max"] = serde_json::json!([0.0, 0.0, 0.0]);
+            let p = &mut j["meshes"][0]["primitives"][0];
+            p["attributes"]
+                .as_object_mut()
+                .expect("attributes")
+                .retain(|k, _| k == "POSITION");
+            p.as_object_mut().expect("primitive").remove("indices");
+        }),
+    );
+    // Finite positions so large that their sum overflows the average.
+    m.insert("huge_positions.glb", founder_glb(3.4e38, false));
     // An accessor claiming far more vertices than the binary chunk holds.
     m.insert(
         "count_beyond_blob.glb",
@@ -201,7 +218,13 @@ fn good_output() -> (tempfile::TempDir, PathBuf, BTreeMap<PathBuf, Vec<u8>>) {
 /// Runs `run` and `check` on a corpus lineage (relative to the repository)
 /// and checks the goldens `expected/<name>.{run,check}.txt`, the exit code,
 /// that the previous output is untouched and that no staging folder is left.
-fn expect_failure(lineage: &str, name: &str, code: u8, extra: &[&str], scrub: Option<&Path>) {
+pub(crate) fn expect_failure(
+    lineage: &str,
+    name: &str,
+    code: u8,
+    extra: &[&str],
+    scrub: Option<&Path>,
+) {
     let (tmp, out, before) = good_output();
     let out_s = out.to_str().expect("utf-8 temp path");
     // Machine-specific folders (a symlink's target is shown resolved) become
@@ -240,12 +263,18 @@ fn expect_failure(lineage: &str, name: &str, code: u8, extra: &[&str], scrub: Op
             snapshot(&out) == before,
             "{name}: kindred {command} changed the previous output"
         );
-        let names: Vec<String> = std::fs::read_dir(tmp.path())
+        let mut names: Vec<String> = std::fs::read_dir(tmp.path())
             .expect("tmp readable")
             .flatten()
             .map(|e| e.file_name().to_string_lossy().into_owned())
             .collect();
-        assert_eq!(names, ["out"], "{name}: kindred {command} left {names:?}");
+        names.sort();
+        // The good run's lock file stays beside its output by design.
+        assert_eq!(
+            names,
+            [".out.kindred-lock", "out"],
+            "{name}: kindred {command} left {names:?}"
+        );
     }
 }
 
@@ -327,13 +356,17 @@ corpus! {
     limit_seed => LINEAGE,
     fuzz_missing_position_accessor => MESH,
     fuzz_normal_count => MESH,
+    zero_vertices => MESH,
+    huge_positions => MESH,
+    empty_mesh_path => LINEAGE,
+    self_couple => LINEAGE,
 }
 
 // ------------------------------------------- size limits, generated in a test
 
 /// The good lineage with `edit` applied, written into a fresh temp folder with
 /// copies of the meshes it names.
-fn temp_lineage(edit: impl FnOnce(String) -> String) -> (tempfile::TempDir, PathBuf) {
+pub(crate) fn temp_lineage(edit: impl FnOnce(String) -> String) -> (tempfile::TempDir, PathBuf) {
     let tmp = tempfile::tempdir().expect("tempdir");
     let dir = tmp.path();
     std::fs::create_dir_all(dir.join("meshes")).expect("mkdir");
@@ -350,7 +383,12 @@ fn temp_lineage(edit: impl FnOnce(String) -> String) -> (tempfile::TempDir, Path
     (tmp, path)
 }
 
-fn expect_generated_failure(name: &str, tmp: &tempfile::TempDir, lineage: &Path, code: u8) {
+pub(crate) fn expect_generated_failure(
+    name: &str,
+    tmp: &tempfile::TempDir,
+    lineage: &Path,
+    code: u8,
+) {
     let lineage = lineage.to_str().expect("utf-8");
     expect_failure(lineage, name, code, &[], Some(tmp.path()));
 }
@@ -740,7 +778,7 @@ fn watch_reports_corpus_cases_and_keeps_the_last_good_output() {
         .expect("out")
         .flatten()
         .map(|e| e.file_name().to_string_lossy().into_owned())
-        .filter(|n| n.contains("kindred-"))
+        .filter(|n| crate::support::is_leftover(n))
         .collect();
     assert_eq!(names, Vec::<String>::new(), "no staging left");
 }

@@ -2,9 +2,12 @@
 
 mod cli;
 mod corpus;
+mod daemon;
 mod genetics;
+mod hostile;
 mod kill;
 mod mesh;
+mod ownership;
 mod perf;
 mod run;
 mod support;
