@@ -64,8 +64,10 @@ pub struct BuildReport {
 
 /// The founder meshes of a lineage, read and checked.
 pub struct Assets {
-    /// One per founder, in pedigree order.
-    pub founders: Vec<MeshFile>,
+    /// Each founder mesh file once, in order of first naming.
+    pub meshes: Vec<MeshFile>,
+    /// Per founder, in pedigree order: its mesh in `meshes`.
+    pub founder_mesh: Vec<usize>,
     /// Given female average.
     pub female_average: Option<MeshFile>,
     /// Given male average.
@@ -130,11 +132,26 @@ pub fn load_assets_with(
                 }
             }
         };
-    let mut meshes = Vec::new();
-    for &f in &founders {
+    // A file several founders name is held once: the later founders point
+    // to the first one's mesh (memory does not grow with the number of
+    // founders of one look).
+    let mut meshes: Vec<Option<MeshFile>> = Vec::new();
+    let mut alias: Vec<Option<usize>> = Vec::new();
+    let mut first: BTreeMap<&Path, usize> = BTreeMap::new();
+    for (k, &f) in founders.iter().enumerate() {
         let id = &lineage.pedigree.persons[f].id;
         match &lineage.meshes[f] {
-            Some(file) => meshes.push(read(file, format!("founder \"{id}\".mesh"), &mut problems)),
+            Some(file) => {
+                let earlier = first.get(file.path.as_path()).copied();
+                if let Some(j) = earlier.filter(|&j| meshes[j].is_some()) {
+                    meshes.push(None);
+                    alias.push(Some(j));
+                    continue;
+                }
+                first.entry(file.path.as_path()).or_insert(k);
+                meshes.push(read(file, format!("founder \"{id}\".mesh"), &mut problems));
+                alias.push(None);
+            }
             None => {
                 problems.push(MeshProblem {
                     problem: Problem::new(
@@ -145,6 +162,7 @@ pub fn load_assets_with(
                     incomplete: false,
                 });
                 meshes.push(None);
+                alias.push(None);
             }
         }
     }
@@ -214,8 +232,22 @@ pub fn load_assets_with(
     if !problems.is_empty() {
         return Err(problems);
     }
+    let mut distinct: Vec<MeshFile> = Vec::new();
+    let mut slot_of = vec![0; founders.len()];
+    for (k, mesh) in meshes.into_iter().enumerate() {
+        if let Some(mesh) = mesh {
+            slot_of[k] = distinct.len();
+            distinct.push(mesh);
+        }
+    }
+    let founder_mesh = alias
+        .iter()
+        .enumerate()
+        .map(|(k, a)| slot_of[a.unwrap_or(k)])
+        .collect();
     Ok(Assets {
-        founders: meshes.into_iter().flatten().collect(),
+        meshes: distinct,
+        founder_mesh,
         female_average,
         male_average,
         warnings,
@@ -235,7 +267,8 @@ pub fn model(lineage: &Lineage, assets: &Assets) -> Result<Model> {
         .filter_map(|f| lineage.pedigree.founder_sex(f))
         .collect();
     let inputs = ModelInputs {
-        founders: &assets.founders,
+        meshes: &assets.meshes,
+        founder_mesh: &assets.founder_mesh,
         sexes: &sexes,
         female_average: assets.female_average.as_ref(),
         male_average: assets.male_average.as_ref(),

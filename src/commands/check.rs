@@ -46,7 +46,7 @@ pub fn check_with(path: &Path, load: &config::LoadOptions, out: &mut dyn Write) 
         let model = model(&lineage, &assets)?;
         text.push_str(&format!(
             "meshes: {} founders share one topology ({} vertices in {} primitives); {:.1}% of the founders' variation lies where no gene's region reaches{}\n",
-            assets.founders.len(),
+            assets.founder_mesh.len(),
             model.vertex_count(),
             model.topology.primitives.len(),
             100.0 * model.uncovered,

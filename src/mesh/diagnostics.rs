@@ -118,9 +118,10 @@ pub fn placements(lineage: &Lineage, worst: &[Placement], has_rest: bool) -> Vec
 }
 
 /// In `landmark` expression: a warning when two founders' features at a
-/// landmark differ by more than [`MAX_LANDMARK_SHIFT_SHARE`] of its radius.
+/// landmark differ by more than [`MAX_LANDMARK_SHIFT_SHARE`] of its radius
+/// (`features` and `ids` per distinct founder mesh and sex).
 pub fn landmark_shift(
-    lineage: &Lineage,
+    ids: &[&str],
     def: &LandmarkDef,
     radius: f32,
     features: &[Vec3],
@@ -137,7 +138,7 @@ pub fn landmark_shift(
     }
     let (d, a, b) = worst;
     (d > MAX_LANDMARK_SHIFT_SHARE * radius).then(|| {
-        let id = |f: usize| &lineage.pedigree.persons[f].id;
+        let id = |f: usize| ids[f];
         Problem::new(
             def.declared_at.clone(),
             field,

@@ -108,11 +108,18 @@ pub struct Model {
     /// Female and male average positions.
     averages: [Vec<Vec3>; 2],
     average_normals: [Vec<Vec3>; 2],
-    /// Per founder: displacement from its sex's average.
+    /// Per founder: its variant. Founders of one mesh and one sex are one
+    /// variant, so their data is held once however many they are. Every
+    /// "per founder" array below is indexed by variant.
+    variant: Vec<u32>,
+    /// Per founder: its mesh (an index into `meshes`).
+    founder_mesh: Vec<u32>,
+    /// Per variant: displacement from its sex's average.
     displacements: Vec<Vec<Vec3>>,
     normal_deltas: Vec<Vec<Vec3>>,
-    /// Per founder: its own mesh, written as is for the founder itself.
-    founders: Vec<(Vec<Vec3>, Vec<Vec3>)>,
+    /// Each distinct mesh's positions and normals, written as is for the
+    /// founders who have it.
+    meshes: Vec<(Vec<Vec3>, Vec<Vec3>)>,
     /// The gene that carries the global shape (the `rest` region), if any.
     global: Option<GeneIndex>,
     zones: Vec<LocalZone>,
@@ -124,11 +131,13 @@ pub struct Model {
     pub warnings: Vec<Problem>,
 }
 
-/// Inputs of [`Model::build`]: founder meshes by founder index, their sexes,
-/// and the given averages.
+/// Inputs of [`Model::build`]: the founders' distinct meshes, which one each
+/// founder has, their sexes, and the given averages.
 pub struct ModelInputs<'a> {
-    /// One mesh per founder, in pedigree order (founders come first).
-    pub founders: &'a [MeshFile],
+    /// Each distinct founder mesh once (founders may share a file).
+    pub meshes: &'a [MeshFile],
+    /// Per founder, in pedigree order (founders come first): its mesh.
+    pub founder_mesh: &'a [usize],
     /// Sex of each founder.
     pub sexes: &'a [Sex],
     /// Given female average, if any.
@@ -153,12 +162,12 @@ type Mix = Vec<(usize, f32)>;
 impl Model {
     /// Builds the model. Meshes must already share one topology.
     pub fn build(lineage: &Lineage, inputs: &ModelInputs<'_>) -> Result<Self, Vec<Problem>> {
-        let topology = inputs.founders[0].topology.clone();
+        let topology = inputs.meshes[0].topology.clone();
         let n = topology.vertex_count();
-        let welds = Welds::new(inputs.founders.iter().map(|f| f.positions.as_slice()));
+        let welds = Welds::new(inputs.meshes.iter().map(|f| f.positions.as_slice()));
         let mut scratch = Vec::new();
-        let founders: Vec<(Vec<Vec3>, Vec<Vec3>)> = inputs
-            .founders
+        let meshes: Vec<(Vec<Vec3>, Vec<Vec3>)> = inputs
+            .meshes
             .iter()
             .map(|f| {
                 let normals = match &f.normals {
@@ -176,9 +185,10 @@ impl Model {
             let mut p = vec![Vec3::ZERO; n];
             let mut q = vec![Vec3::ZERO; n];
             for &k in members {
+                let (mp, mq) = &meshes[inputs.founder_mesh[k]];
                 for v in 0..n {
-                    p[v] += founders[k].0[v];
-                    q[v] += founders[k].1[v];
+                    p[v] += mp[v];
+                    q[v] += mq[v];
                 }
             }
             let scale = 1.0 / members.len().max(1) as f32;
@@ -187,7 +197,7 @@ impl Model {
                 q.iter().map(|v| unit_or(*v, Vec3::Y)).collect(),
             )
         };
-        let everyone: Vec<usize> = (0..founders.len()).collect();
+        let everyone: Vec<usize> = (0..inputs.founder_mesh.len()).collect();
         let mean = mean_of(&everyone).0;
         let average = |sex: Sex, given: Option<&MeshFile>| -> (Vec<Vec3>, Vec<Vec3>) {
             if let Some(g) = given {
@@ -217,15 +227,14 @@ impl Model {
         let difference = |a: &[Vec3], b: &[Vec3]| -> Vec<Vec3> {
             a.iter().zip(b).map(|(a, b)| *a - *b).collect()
         };
-        let displacements: Vec<Vec<Vec3>> = founders
+        let (variant, variants) = variants(inputs);
+        let displacements: Vec<Vec<Vec3>> = variants
             .iter()
-            .zip(inputs.sexes)
-            .map(|((p, _), &s)| difference(p, &averages[slot(s)]))
+            .map(|&(m, s)| difference(&meshes[m].0, &averages[s]))
             .collect();
-        let normal_deltas: Vec<Vec<Vec3>> = founders
+        let normal_deltas: Vec<Vec<Vec3>> = variants
             .iter()
-            .zip(inputs.sexes)
-            .map(|((_, q), &s)| difference(q, &average_normals[slot(s)]))
+            .map(|&(m, s)| difference(&meshes[m].1, &average_normals[s]))
             .collect();
 
         // Zones and landmarks sit on the mean of the two sex averages: with
@@ -279,10 +288,14 @@ impl Model {
             return Err(problems);
         }
         let (zones, left) = normalise(zones, rest, n);
-        let uncovered = uncovered_variation(&founders, &mean, &left);
+        let uncovered = uncovered_variation(
+            inputs.founder_mesh.iter().map(|&m| meshes[m].0.as_slice()),
+            &mean,
+            &left,
+        );
 
         let diagonal = bounding_diagonal(&reference);
-        let mut worst = vec![diagnostics::Placement::default(); founders.len()];
+        let mut worst = vec![diagnostics::Placement::default(); variants.len()];
         let local: Vec<LocalZone> = zones
             .into_iter()
             .filter(|z| Some(z.gene) != rest)
@@ -293,8 +306,8 @@ impl Model {
                 let mut normal_features = Vec::new();
                 let mut placed = Vec::new();
                 let mut placed_normals = Vec::new();
-                for (f, (p, q)) in founders.iter().enumerate() {
-                    let s = slot(inputs.sexes[f]);
+                for (f, &(m, s)) in variants.iter().enumerate() {
+                    let (p, q) = &meshes[m];
                     let frame = frames::fit(&averages[s], p, &support);
                     let offset = frame.apply(centre).distance(centre);
                     let w = &mut worst[f];
@@ -338,6 +351,11 @@ impl Model {
                 }
             })
             .collect();
+        // A variant is named by its first founder.
+        let mut variant_ids: Vec<&str> = vec![""; variants.len()];
+        for (f, &v) in variant.iter().enumerate().rev() {
+            variant_ids[v as usize] = &lineage.pedigree.persons[f].id;
+        }
         let mut landmarks: Vec<LandmarkZone> = landmark_defs
             .into_iter()
             .filter_map(|(gene, landmark, def, field)| {
@@ -350,7 +368,7 @@ impl Model {
                 let features: Vec<Vec3> = local[z].features.iter().map(|f| f[k]).collect();
                 if lineage.mesh.expression == ExpressionModel::Landmark {
                     warnings.extend(diagnostics::landmark_shift(
-                        lineage,
+                        &variant_ids,
                         def,
                         landmark.radius,
                         &features,
@@ -369,6 +387,7 @@ impl Model {
             })
             .collect();
         normalise_spheres(&mut landmarks, n);
+        let worst: Vec<_> = variant.iter().map(|&v| worst[v as usize]).collect();
         warnings.extend(diagnostics::placements(lineage, &worst, rest.is_some()));
         Ok(Model {
             topology,
@@ -376,9 +395,11 @@ impl Model {
             normals: lineage.mesh.normals,
             averages,
             average_normals,
+            variant,
+            founder_mesh: inputs.founder_mesh.iter().map(|&m| m as u32).collect(),
             displacements,
             normal_deltas,
-            founders,
+            meshes,
             global: rest,
             zones: local,
             landmarks,
@@ -431,7 +452,7 @@ impl Model {
 
     /// A founder's own mesh.
     pub fn founder(&self, founder: usize) -> (&[Vec3], &[Vec3]) {
-        let (p, n) = &self.founders[founder];
+        let (p, n) = &self.meshes[self.founder_mesh[founder] as usize];
         (p, n)
     }
 
@@ -440,7 +461,8 @@ impl Model {
     /// zone with its surroundings' placement undone, minus its sex average.
     pub fn local_feature(&self, gene: GeneIndex, founder: usize) -> Option<ZoneValues<'_>> {
         let zone = self.zones.iter().find(|z| z.zone.gene == gene)?;
-        Some((&zone.zone.weights, zone.features.get(founder)?))
+        let variant = *self.variant.get(founder)? as usize;
+        Some((&zone.zone.weights, zone.features.get(variant)?))
     }
 
     /// The average mesh of a sex.
@@ -469,7 +491,9 @@ impl Model {
                         .into_iter()
                         .filter(|&(_, w)| w > 0.0)
                         .filter_map(|(a, w)| match alleles.get(a).kind {
-                            AlleleKind::Shape { source, .. } => Some((source, w as f32)),
+                            AlleleKind::Shape { source, .. } => {
+                                Some((self.variant[source] as usize, w as f32))
+                            }
                             _ => None,
                         })
                         .collect()
@@ -612,6 +636,26 @@ fn normalise_spheres(landmarks: &mut [LandmarkZone], vertex_count: usize) {
     }
 }
 
+/// Per founder its variant, and per variant `(mesh, sex slot)`, in order of
+/// first appearance.
+fn variants(inputs: &ModelInputs<'_>) -> (Vec<u32>, Vec<(usize, usize)>) {
+    let mut index = std::collections::HashMap::new();
+    let mut variants = Vec::new();
+    let variant = inputs
+        .founder_mesh
+        .iter()
+        .zip(inputs.sexes)
+        .map(|(&m, &s)| {
+            let key = (m, slot(s));
+            *index.entry(key).or_insert_with(|| {
+                variants.push(key);
+                variants.len() as u32 - 1
+            })
+        })
+        .collect();
+    (variant, variants)
+}
+
 fn placement(frame: &Similarity) -> Placement {
     Placement {
         linear: frame.linear(),
@@ -662,10 +706,14 @@ fn bounding_diagonal(mesh: &[Vec3]) -> f32 {
 
 /// Share of the founders' variation (distance from the mean, summed over
 /// vertices and founders) that falls where no zone has weight.
-fn uncovered_variation(founders: &[(Vec<Vec3>, Vec<Vec3>)], mean: &[Vec3], left: &[f32]) -> f64 {
+fn uncovered_variation<'a>(
+    founders: impl Iterator<Item = &'a [Vec3]>,
+    mean: &[Vec3],
+    left: &[f32],
+) -> f64 {
     let mut total = 0f64;
     let mut uncovered = 0f64;
-    for (p, _) in founders {
+    for p in founders {
         for (v, (a, m)) in p.iter().zip(mean).enumerate() {
             let d = f64::from(a.distance(*m));
             total += d;

@@ -128,8 +128,46 @@ fn founders_naming_one_file_read_it_once() {
         glb::read_file(p)
     })
     .unwrap_or_else(|_| panic!("meshes load"));
-    assert_eq!(assets.founders.len(), 2);
+    assert_eq!(
+        assets.founder_mesh,
+        [0, 0],
+        "both founders have the one mesh"
+    );
+    assert_eq!(assets.meshes.len(), 1, "the mesh is held once");
     assert_eq!(reads, 1, "one read for two founders naming one file");
+}
+
+/// 3,000 founders of one look: held per founder, their MakeHuman meshes
+/// (a read copy, positions, normals and displacements, ~1.7 MB each) would
+/// need about 5 GB; held once, `check` and `run` fit in 1 GiB.
+#[test]
+fn founders_naming_one_file_are_held_once_in_memory() {
+    let (tmp, path) = temp_lineage(|_| {
+        let mut t = String::from(
+            "[lineage]\nname = \"one_look\"\nseed = 1\ngenome = \"one_gene.toml\"\n\
+             [[founder]]\nid = \"adam\"\nsex = \"male\"\nmesh = \"meshes/human.glb\"\n",
+        );
+        for i in 0..3_000 {
+            t += &format!(
+                "[[founder]]\nid = \"w{i}\"\nsex = \"female\"\nmesh = \"meshes/human.glb\"\n"
+            );
+        }
+        t += "[[couple]]\nfather = \"adam\"\nmother = \"w0\"\nchildren = [{ id = \"kid\" }]\n";
+        t
+    });
+    std::fs::copy(
+        root().join("examples/founders/caucasian_male.glb"),
+        tmp.path().join("meshes/human.glb"),
+    )
+    .expect("copy mesh");
+    std::fs::write(
+        tmp.path().join("one_gene.toml"),
+        "[gene]\nshape = { kind = \"shape\" }\nsex = { kind = \"sex\" }\n[[chromosome]]\nname = \"1\"\ngenes = [\"shape\"]\n[[chromosome]]\nname = \"sex\"\ngenes = [\"sex\"]\n",
+    )
+    .expect("genome");
+    let r = kindred_limited(ONE_GIB, &["check", s(&path)]);
+    assert_eq!(r.code, 0, "{}", r.stderr);
+    assert!(r.stdout.contains("3001 founders"), "{}", r.stdout);
 }
 
 fn mkfifo(path: &Path) {

@@ -276,7 +276,8 @@ fn synthetic(mesh_table: &str) -> Synthetic {
 fn synthetic_model(l: &Lineage, founders: &[MeshFile]) -> Model {
     let sexes = [Sex::Male, Sex::Male, Sex::Female, Sex::Female];
     let inputs = ModelInputs {
-        founders,
+        meshes: founders,
+        founder_mesh: &[0, 1, 2, 3],
         sexes: &sexes,
         female_average: None,
         male_average: None,

@@ -36,6 +36,11 @@ struct Figures {
 /// `founders`; returns the founders' roughest value and each child's figures.
 fn measure(lineage: &Lineage, model: &Model, founders: &[MeshFile]) -> (f32, Vec<Figures>) {
     let meshes: Vec<&[Vec3]> = founders.iter().map(|f| f.positions.as_slice()).collect();
+    assert!(
+        meshes.len() >= 2,
+        "fixture: {} founder meshes",
+        meshes.len()
+    );
     let probe = SurfaceProbe::new(&model.topology, &meshes, &["eye".to_string()]);
     assert!(
         probe.head_vertices() > 1000,
@@ -158,7 +163,7 @@ fn check_example(relative: &str, mode: &str) {
     let l = example(relative, mode);
     let a = assets(&l);
     let m = model(&l, &a).unwrap_or_else(|e| panic!("model builds: {e}"));
-    assert_seamless(&format!("{relative} ({mode})"), &l, &m, &a.founders);
+    assert_seamless(&format!("{relative} ({mode})"), &l, &m, &a.meshes);
 }
 
 #[test]
@@ -217,14 +222,14 @@ fn displaced(founder: &MeshFile, k: usize) -> MeshFile {
 fn stress(mode: &str) {
     let l = example("examples/case1.toml", mode);
     let mut a = assets(&l);
-    a.founders = a
-        .founders
+    a.meshes = a
+        .meshes
         .iter()
         .enumerate()
         .map(|(k, f)| displaced(f, k))
         .collect();
     let m = model(&l, &a).unwrap_or_else(|e| panic!("model builds: {e}"));
-    assert_seamless(&format!("stress lineage ({mode})"), &l, &m, &a.founders);
+    assert_seamless(&format!("stress lineage ({mode})"), &l, &m, &a.meshes);
 }
 
 #[test]
