@@ -89,7 +89,7 @@ fi
 
 # ---------------------------------------------------------------- .gitignore
 touch "$ROOT/.gitignore"
-for line in "/.venv/" "/tests/validator/node_modules/"; do
+for line in "/.venv" "/tests/validator/node_modules/"; do  # /.venv: a folder or a link
     if ! grep -qxF "$line" "$ROOT/.gitignore"; then
         say "adding $line to .gitignore"
         # keep a final newline before appending
