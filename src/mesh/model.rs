@@ -41,23 +41,14 @@ use super::diagnostics;
 use super::frames::{self, Similarity};
 use super::normals::{Welds, recompute, unit_or};
 use super::regions::{
-    Landmark, Zone, landmark_zone, normalise, read_weight_map, resolve_landmark, sphere,
+    Landmark, SUPPORT_FACTOR, SUPPORT_SHARE, Zone, bounding_diagonal, landmark_zone, normalise,
+    read_weight_map, resolve_landmark, sphere, support, uncovered_variation,
 };
 use super::{MeshFile, Topology};
 use crate::error::Problem;
 use crate::genetics::expression::ShapeExpression;
 use crate::genetics::{AlleleKind, AlleleTable, GeneIndex, Sex};
 use crate::lineage::{ExpressionModel, Lineage, NormalModel, RegionSource};
-
-/// A zone's surroundings, whose placement is taken out of its features:
-/// every vertex within `max(SUPPORT_FACTOR × extent, SUPPORT_SHARE × the
-/// mesh's bounding-box diagonal)` of the zone's weighted centre, where
-/// `extent` is the zone's own radius about that centre. Large enough that a
-/// feature (a nose) barely moves its frame, so the frame is that of the body
-/// part it sits on (the head).
-const SUPPORT_FACTOR: f32 = 2.0;
-/// See [`SUPPORT_FACTOR`].
-const SUPPORT_SHARE: f32 = 0.1;
 
 /// How a founder's zone sits relative to the average's: the linear part of
 /// its frame, for positions and for normals.
@@ -661,64 +652,4 @@ fn placement(frame: &Similarity) -> Placement {
         linear: frame.linear(),
         rotation: frame.rotation.as_mat3(),
     }
-}
-
-/// The weighted surroundings of a zone (see [`SUPPORT_FACTOR`]), with the
-/// linear falloff `(S − d) / S`.
-/// Also returns the zone's weighted centre and its extent about it.
-fn support(reference: &[Vec3], zone: &Zone, diagonal: f32) -> (Vec<(u32, f32)>, Vec3, f32) {
-    let total: f32 = zone.weights.iter().map(|&(_, w)| w).sum();
-    if total <= 0.0 {
-        return (Vec::new(), Vec3::ZERO, 0.0);
-    }
-    let centre = zone
-        .weights
-        .iter()
-        .map(|&(v, w)| reference[v as usize] * w)
-        .sum::<Vec3>()
-        / total;
-    let extent = zone
-        .weights
-        .iter()
-        .map(|&(v, _)| reference[v as usize].distance(centre))
-        .fold(0f32, f32::max);
-    let radius = (SUPPORT_FACTOR * extent).max(SUPPORT_SHARE * diagonal);
-    let weights = reference
-        .iter()
-        .enumerate()
-        .filter_map(|(v, p)| {
-            let d = p.distance(centre);
-            (d < radius).then(|| (v as u32, (radius - d) / radius))
-        })
-        .collect();
-    (weights, centre, extent)
-}
-
-fn bounding_diagonal(mesh: &[Vec3]) -> f32 {
-    let lo = mesh.iter().fold(Vec3::INFINITY, |a, b| a.min(*b));
-    let hi = mesh.iter().fold(Vec3::NEG_INFINITY, |a, b| a.max(*b));
-    if mesh.is_empty() {
-        0.0
-    } else {
-        (hi - lo).length()
-    }
-}
-
-/// Share of the founders' variation (distance from the mean, summed over
-/// vertices and founders) that falls where no zone has weight.
-fn uncovered_variation<'a>(
-    founders: impl Iterator<Item = &'a [Vec3]>,
-    mean: &[Vec3],
-    left: &[f32],
-) -> f64 {
-    let mut total = 0f64;
-    let mut uncovered = 0f64;
-    for p in founders {
-        for (v, (a, m)) in p.iter().zip(mean).enumerate() {
-            let d = f64::from(a.distance(*m));
-            total += d;
-            uncovered += d * f64::from(left[v]);
-        }
-    }
-    if total > 0.0 { uncovered / total } else { 0.0 }
 }

@@ -5,7 +5,8 @@
 //! maps give one weight per vertex. Where zones overlap so that weights sum
 //! above 1, they are scaled down to sum to 1; the `rest` gene then takes
 //! whatever weight is left, so that everything that differs between founders
-//! is inherited.
+//! is inherited. A zone's *support* (its weighted surroundings) is where the
+//! expression model measures where the zone sits on each founder.
 
 use glam::Vec3;
 
@@ -196,4 +197,74 @@ pub fn normalise(
         }
         None => (zones, left),
     }
+}
+
+/// A zone's surroundings, whose placement is taken out of its features:
+/// every vertex within `max(SUPPORT_FACTOR × extent, SUPPORT_SHARE × the
+/// mesh's bounding-box diagonal)` of the zone's weighted centre, where
+/// `extent` is the zone's own radius about that centre. Large enough that a
+/// feature (a nose) barely moves its frame, so the frame is that of the body
+/// part it sits on (the head).
+pub const SUPPORT_FACTOR: f32 = 2.0;
+/// See [`SUPPORT_FACTOR`].
+pub const SUPPORT_SHARE: f32 = 0.1;
+
+/// The weighted surroundings of a zone (see [`SUPPORT_FACTOR`]), with the
+/// linear falloff `(S − d) / S`, whose placement the expression model takes
+/// out of the zone's features. Also returns the zone's weighted centre and its extent about it.
+pub fn support(reference: &[Vec3], zone: &Zone, diagonal: f32) -> (Vec<(u32, f32)>, Vec3, f32) {
+    let total: f32 = zone.weights.iter().map(|&(_, w)| w).sum();
+    if total <= 0.0 {
+        return (Vec::new(), Vec3::ZERO, 0.0);
+    }
+    let centre = zone
+        .weights
+        .iter()
+        .map(|&(v, w)| reference[v as usize] * w)
+        .sum::<Vec3>()
+        / total;
+    let extent = zone
+        .weights
+        .iter()
+        .map(|&(v, _)| reference[v as usize].distance(centre))
+        .fold(0f32, f32::max);
+    let radius = (SUPPORT_FACTOR * extent).max(SUPPORT_SHARE * diagonal);
+    let weights = reference
+        .iter()
+        .enumerate()
+        .filter_map(|(v, p)| {
+            let d = p.distance(centre);
+            (d < radius).then(|| (v as u32, (radius - d) / radius))
+        })
+        .collect();
+    (weights, centre, extent)
+}
+
+pub fn bounding_diagonal(mesh: &[Vec3]) -> f32 {
+    let lo = mesh.iter().fold(Vec3::INFINITY, |a, b| a.min(*b));
+    let hi = mesh.iter().fold(Vec3::NEG_INFINITY, |a, b| a.max(*b));
+    if mesh.is_empty() {
+        0.0
+    } else {
+        (hi - lo).length()
+    }
+}
+
+/// Share of the founders' variation (distance from the mean, summed over
+/// vertices and founders) that falls where no zone has weight.
+pub fn uncovered_variation<'a>(
+    founders: impl Iterator<Item = &'a [Vec3]>,
+    mean: &[Vec3],
+    left: &[f32],
+) -> f64 {
+    let mut total = 0f64;
+    let mut uncovered = 0f64;
+    for p in founders {
+        for (v, (a, m)) in p.iter().zip(mean).enumerate() {
+            let d = f64::from(a.distance(*m));
+            total += d;
+            uncovered += d * f64::from(left[v]);
+        }
+    }
+    if total > 0.0 { uncovered / total } else { 0.0 }
 }
