@@ -8,9 +8,7 @@ use toml::Spanned;
 use super::{Source, closest, schema};
 use crate::error::Problem;
 use crate::genetics::genome::MAX_GENES_PER_CHROMOSOME;
-use crate::genetics::{
-    Chromosome, ColourRule, ColourTrait, CrossoverModel, Gene, GeneKind, Genome,
-};
+use crate::genetics::{Chromosome, ColourRule, ColourTrait, Gene, GeneKind, Genome};
 
 /// The paper's genome, shipped in `config/genome.toml` and built in.
 pub const DEFAULT_GENOME: &str = include_str!("../../config/genome.toml");
@@ -21,13 +19,6 @@ pub const MAX_GENES: usize = 4096;
 pub const MAX_LENGTH_CM: f64 = 1000.0;
 /// Default map length of a chromosome without positions.
 const DEFAULT_LENGTH_CM: f64 = 100.0;
-
-pub(crate) fn crossover(c: schema::Crossover) -> CrossoverModel {
-    match c {
-        schema::Crossover::Uniform => CrossoverModel::Uniform,
-        schema::Crossover::Map => CrossoverModel::Map,
-    }
-}
 
 /// Parses and validates a genome; `path` names it in problems.
 pub fn parse_genome(path: &Path, text: &str) -> Result<Genome, Vec<Problem>> {
@@ -269,7 +260,7 @@ pub fn parse_genome(path: &Path, text: &str) -> Result<Genome, Vec<Problem>> {
     Ok(Genome {
         genes,
         chromosomes,
-        crossover: crossover(file.crossover.unwrap_or(schema::Crossover::Uniform)),
+        crossover: file.crossover.unwrap_or(schema::Crossover::Uniform).into(),
         traits,
         sex_gene: sex_genes[0],
     })
