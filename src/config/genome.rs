@@ -5,6 +5,7 @@ use std::path::Path;
 
 use toml::Spanned;
 
+use super::field::Field;
 use super::{Source, closest, schema};
 use crate::error::Problem;
 use crate::genetics::genome::MAX_GENES_PER_CHROMOSOME;
@@ -25,7 +26,7 @@ pub fn parse_genome(path: &Path, text: &str) -> Result<Genome, Vec<Problem>> {
     let source = Source::new(path, text);
     let file: schema::GenomeFile = source.parse().map_err(|p| vec![p])?;
     let mut problems = Vec::new();
-    let report = |problems: &mut Vec<Problem>, span, field: String, msg: String| {
+    let report = |problems: &mut Vec<Problem>, span, field: Field, msg: String| {
         problems.push(source.problem(span, field, msg));
     };
 
@@ -33,7 +34,7 @@ pub fn parse_genome(path: &Path, text: &str) -> Result<Genome, Vec<Problem>> {
         report(
             &mut problems,
             0..0,
-            "gene".into(),
+            Field::new("gene"),
             format!("a genome may hold at most {MAX_GENES} genes"),
         );
         return Err(problems);
@@ -43,7 +44,7 @@ pub fn parse_genome(path: &Path, text: &str) -> Result<Genome, Vec<Problem>> {
     let mut placed: BTreeMap<String, String> = BTreeMap::new();
     for (c, chromosome) in file.chromosome.iter().enumerate() {
         let spec = chromosome.get_ref();
-        let field = format!("chromosome[{c}]");
+        let field = Field::new("chromosome").index(c);
         if spec.genes.is_empty() {
             report(
                 &mut problems,
@@ -72,7 +73,7 @@ pub fn parse_genome(path: &Path, text: &str) -> Result<Genome, Vec<Problem>> {
                     report(
                         &mut problems,
                         p.span(),
-                        format!("{field}.positions_cm"),
+                        field.clone().push("positions_cm"),
                         "give one non-negative, non-decreasing position per gene".into(),
                     );
                 }
@@ -95,7 +96,7 @@ pub fn parse_genome(path: &Path, text: &str) -> Result<Genome, Vec<Problem>> {
                     report(
                         &mut problems,
                         l.span(),
-                        format!("{field}.length_cm"),
+                        field.clone().push("length_cm"),
                         format!(
                             "must be at least the last position ({last}) and at most {MAX_LENGTH_CM}"
                         ),
@@ -116,7 +117,7 @@ pub fn parse_genome(path: &Path, text: &str) -> Result<Genome, Vec<Problem>> {
                 report(
                     &mut problems,
                     name.span(),
-                    format!("{field}.genes"),
+                    field.clone().push("genes"),
                     format!(
                         "'{n}' is not declared in [gene]{hint}; add `{n} = {{ kind = \"shape\" }}` or fix the name"
                     ),
@@ -127,7 +128,7 @@ pub fn parse_genome(path: &Path, text: &str) -> Result<Genome, Vec<Problem>> {
                 report(
                     &mut problems,
                     name.span(),
-                    format!("{field}.genes"),
+                    field.clone().push("genes"),
                     format!(
                         "gene '{n}' is already on chromosome '{other}'; a gene sits on exactly one chromosome"
                     ),
@@ -138,7 +139,7 @@ pub fn parse_genome(path: &Path, text: &str) -> Result<Genome, Vec<Problem>> {
             let kind = match gene_kind(def, n) {
                 Ok(k) => k,
                 Err(msg) => {
-                    report(&mut problems, def.span(), format!("gene.{n}"), msg);
+                    report(&mut problems, def.span(), Field::new("gene").push(n), msg);
                     continue;
                 }
             };
@@ -159,7 +160,7 @@ pub fn parse_genome(path: &Path, text: &str) -> Result<Genome, Vec<Problem>> {
         report(
             &mut problems,
             0..0,
-            "chromosome".into(),
+            Field::new("chromosome"),
             "the genome has no [[chromosome]]".into(),
         );
     }
@@ -168,7 +169,7 @@ pub fn parse_genome(path: &Path, text: &str) -> Result<Genome, Vec<Problem>> {
             report(
                 &mut problems,
                 name.span(),
-                format!("gene.{}", name.get_ref()),
+                Field::new("gene").push(name.get_ref()),
                 format!(
                     "gene '{}' is on no chromosome; add it to a [[chromosome]] genes list",
                     name.get_ref()
@@ -186,7 +187,7 @@ pub fn parse_genome(path: &Path, text: &str) -> Result<Genome, Vec<Problem>> {
         report(
             &mut problems,
             0..0,
-            "gene".into(),
+            Field::new("gene"),
             format!(
                 "the genome needs exactly one gene of kind \"sex\", found {}",
                 sex_genes.len()
@@ -198,7 +199,7 @@ pub fn parse_genome(path: &Path, text: &str) -> Result<Genome, Vec<Problem>> {
     let mut in_trait: BTreeMap<usize, String> = BTreeMap::new();
     for (name, def) in &file.traits {
         let d = def.get_ref();
-        let field = format!("trait.{}", name.get_ref());
+        let field = Field::new("trait").push(name.get_ref());
         let mut members = Vec::new();
         for gene in &d.genes {
             match genes.iter().position(|g| &g.name == gene.get_ref()) {
@@ -207,7 +208,7 @@ pub fn parse_genome(path: &Path, text: &str) -> Result<Genome, Vec<Problem>> {
                         report(
                             &mut problems,
                             gene.span(),
-                            format!("{field}.genes"),
+                            field.clone().push("genes"),
                             format!(
                                 "gene '{}' already belongs to trait '{other}'",
                                 gene.get_ref()
@@ -219,13 +220,13 @@ pub fn parse_genome(path: &Path, text: &str) -> Result<Genome, Vec<Problem>> {
                 Some(_) => report(
                     &mut problems,
                     gene.span(),
-                    format!("{field}.genes"),
+                    field.clone().push("genes"),
                     format!("'{}' is not a colour gene", gene.get_ref()),
                 ),
                 None => report(
                     &mut problems,
                     gene.span(),
-                    format!("{field}.genes"),
+                    field.clone().push("genes"),
                     format!("'{}' is not a gene of the genome", gene.get_ref()),
                 ),
             }
@@ -239,7 +240,7 @@ pub fn parse_genome(path: &Path, text: &str) -> Result<Genome, Vec<Problem>> {
             &d.palette,
             rule,
             members.len(),
-            &format!("{field}.palette"),
+            field.clone().push("palette").as_str(),
             &mut problems,
         );
         traits.push(ColourTrait {
