@@ -126,70 +126,14 @@ impl Validator<'_> {
                         paternal[g] = if male { y } else { x };
                         maternal[g] = x;
                     }
-                    GeneKind::Colour {
-                        dominant,
-                        recessive,
-                    } => {
-                        let field = Field::founder(id).push("colour").push(&gene.name);
-                        let Some((_, pair)) = f.colour.get_key_value(gene.name.as_str()) else {
-                            self.report(
-                                f.id.span(),
-                                field,
-                                format!(
-                                    "founder '{id}' has no alleles for colour gene '{}'; add colour.{} = [\"{dominant}\", \"{recessive}\"] (paternal, maternal)",
-                                    gene.name, gene.name
-                                ),
-                            );
-                            continue;
-                        };
-                        let symbols = pair.get_ref();
-                        if symbols.len() != 2 {
-                            self.report(pair.span(), field, format!("give exactly two alleles, e.g. [\"{dominant}\", \"{recessive}\"]"));
-                            continue;
-                        }
-                        for (slot, symbol) in symbols.iter().enumerate() {
-                            if symbol != dominant && symbol != recessive {
-                                self.report(
-                                    pair.span(),
-                                    field.clone(),
-                                    format!("'{symbol}' is not an allele of '{}': use \"{dominant}\" or \"{recessive}\"", gene.name),
-                                );
-                                continue;
-                            }
-                            let id = intern(
-                                &mut table,
-                                Allele {
-                                    gene: g,
-                                    label: symbol.clone(),
-                                    kind: AlleleKind::Colour {
-                                        dominant: symbol == dominant,
-                                    },
-                                },
-                            );
-                            if slot == 0 {
-                                paternal[g] = id;
-                            } else {
-                                maternal[g] = id;
-                            }
-                        }
+                    GeneKind::Colour { .. } => {
+                        let [p, m] = self.colour_alleles(&mut table, genome, f, g);
+                        paternal[g] = p.unwrap_or(paternal[g]);
+                        maternal[g] = m.unwrap_or(maternal[g]);
                     }
                 }
             }
-            for name in f.colour.keys() {
-                match genome.gene(name.get_ref()) {
-                    Some(g) if matches!(genome.genes[g].kind, GeneKind::Colour { .. }) => {}
-                    Some(_) => self.report(
-                        name.span(),
-                        Field::founder(id).push("colour"),
-                        format!("'{}' is not a colour gene", name.get_ref()),
-                    ),
-                    None => self.report(
-                        name.span(),
-                        Field::founder(id).push("colour"),
-                        unknown_gene(genome, name.get_ref()),
-                    ),
-                }
-            }
+            self.colour_keys(genome, f);
             for (gene, carried) in &f.carries {
                 let field = Field::founder(id).push("carries").push(gene.get_ref());
                 let Some(g) = self.shape_gene(genome, gene, field.as_str()) else {
@@ -208,6 +152,90 @@ impl Validator<'_> {
             genotypes.push(Genotype::founder(&paternal, &maternal, chromosomes));
         }
         (table, genotypes)
+    }
+
+    /// A founder's two alleles of colour gene `g` (paternal, maternal), each
+    /// `None` where it is missing or not an allele of the gene.
+    fn colour_alleles(
+        &mut self,
+        table: &mut AlleleTable,
+        genome: &Genome,
+        f: &schema::Founder,
+        g: usize,
+    ) -> [Option<AlleleId>; 2] {
+        let gene = &genome.genes[g];
+        let GeneKind::Colour {
+            dominant,
+            recessive,
+        } = &gene.kind
+        else {
+            return [None, None];
+        };
+        let id = f.id.get_ref();
+        let mut pair_ids = [None, None];
+        let field = Field::founder(id).push("colour").push(&gene.name);
+        let Some((_, pair)) = f.colour.get_key_value(gene.name.as_str()) else {
+            self.report(
+                    f.id.span(),
+                    field,
+                    format!(
+                        "founder '{id}' has no alleles for colour gene '{}'; add colour.{} = [\"{dominant}\", \"{recessive}\"] (paternal, maternal)",
+                        gene.name, gene.name
+                    ),
+                );
+            return [None, None];
+        };
+        let symbols = pair.get_ref();
+        if symbols.len() != 2 {
+            self.report(
+                pair.span(),
+                field,
+                format!("give exactly two alleles, e.g. [\"{dominant}\", \"{recessive}\"]"),
+            );
+            return [None, None];
+        }
+        for (slot, symbol) in symbols.iter().enumerate() {
+            if symbol != dominant && symbol != recessive {
+                self.report(
+                        pair.span(),
+                        field.clone(),
+                        format!("'{symbol}' is not an allele of '{}': use \"{dominant}\" or \"{recessive}\"", gene.name),
+                    );
+                continue;
+            }
+            let id = intern(
+                table,
+                Allele {
+                    gene: g,
+                    label: symbol.clone(),
+                    kind: AlleleKind::Colour {
+                        dominant: symbol == dominant,
+                    },
+                },
+            );
+            pair_ids[slot] = Some(id);
+        }
+        pair_ids
+    }
+
+    /// Reports `colour` keys that are not colour genes of the genome.
+    fn colour_keys(&mut self, genome: &Genome, f: &schema::Founder) {
+        let id = f.id.get_ref();
+        for name in f.colour.keys() {
+            match genome.gene(name.get_ref()) {
+                Some(g) if matches!(genome.genes[g].kind, GeneKind::Colour { .. }) => {}
+                Some(_) => self.report(
+                    name.span(),
+                    Field::founder(id).push("colour"),
+                    format!("'{}' is not a colour gene", name.get_ref()),
+                ),
+                None => self.report(
+                    name.span(),
+                    Field::founder(id).push("colour"),
+                    unknown_gene(genome, name.get_ref()),
+                ),
+            }
+        }
     }
 
     /// Dominance and weight of a founder's own allele of each gene: as
