@@ -126,64 +126,8 @@ impl Validator<'_> {
                     self.report(region.span(), field.clone(), "`landmarks` is empty");
                 }
                 for (i, lm) in landmarks.iter().enumerate() {
-                    let l = lm.get_ref();
                     let lf = field.clone().push("landmarks").index(i);
-                    let radius = l.radius.as_ref().or(r.radius.as_ref());
-                    let radius = match radius {
-                        Some(rad) if rad.get_ref().is_finite() && *rad.get_ref() > 0.0 => {
-                            *rad.get_ref()
-                        }
-                        Some(rad) => {
-                            self.report(
-                                rad.span(),
-                                lf.clone(),
-                                "the radius must be a positive number",
-                            );
-                            continue;
-                        }
-                        None => {
-                            self.report(
-                                lm.span(),
-                                lf.clone(),
-                                "no radius: set `radius` on the region or the landmark",
-                            );
-                            continue;
-                        }
-                    };
-                    let at = match (&l.vertex, &l.position) {
-                        (Some(v), None) => match u32::try_from(*v.get_ref()) {
-                            Ok(v) => LandmarkAt::Vertex(v),
-                            Err(_) => {
-                                self.report(
-                                    v.span(),
-                                    lf,
-                                    "a vertex index must be between 0 and 4294967295",
-                                );
-                                continue;
-                            }
-                        },
-                        (None, Some(p)) if p.iter().all(|c| c.is_finite()) => {
-                            LandmarkAt::Position(*p)
-                        }
-                        (None, Some(_)) => {
-                            self.report(lm.span(), lf, "the position must be three finite numbers");
-                            continue;
-                        }
-                        _ => {
-                            self.report(
-                                lm.span(),
-                                lf,
-                                "give exactly one of `vertex` or `position`",
-                            );
-                            continue;
-                        }
-                    };
-                    defs.push(LandmarkDef {
-                        name: l.name.clone(),
-                        at,
-                        radius,
-                        declared_at: self.source.at(lm.span()),
-                    });
+                    defs.extend(self.landmark(lm, r.radius.as_ref(), lf));
                 }
                 RegionSource::Landmarks(defs)
             } else if let Some(w) = &r.weights {
@@ -197,6 +141,64 @@ impl Validator<'_> {
                 declared_at: self.source.at(name.span()),
             });
         }
+    }
+
+    /// A landmark of a region (`region_radius` the region's own radius).
+    fn landmark(
+        &mut self,
+        lm: &Spanned<schema::Landmark>,
+        region_radius: Option<&Spanned<f64>>,
+        lf: Field,
+    ) -> Option<LandmarkDef> {
+        let l = lm.get_ref();
+        let radius = l.radius.as_ref().or(region_radius);
+        let radius = match radius {
+            Some(rad) if rad.get_ref().is_finite() && *rad.get_ref() > 0.0 => *rad.get_ref(),
+            Some(rad) => {
+                self.report(
+                    rad.span(),
+                    lf.clone(),
+                    "the radius must be a positive number",
+                );
+                return None;
+            }
+            None => {
+                self.report(
+                    lm.span(),
+                    lf.clone(),
+                    "no radius: set `radius` on the region or the landmark",
+                );
+                return None;
+            }
+        };
+        let at = match (&l.vertex, &l.position) {
+            (Some(v), None) => match u32::try_from(*v.get_ref()) {
+                Ok(v) => LandmarkAt::Vertex(v),
+                Err(_) => {
+                    self.report(
+                        v.span(),
+                        lf,
+                        "a vertex index must be between 0 and 4294967295",
+                    );
+                    return None;
+                }
+            },
+            (None, Some(p)) if p.iter().all(|c| c.is_finite()) => LandmarkAt::Position(*p),
+            (None, Some(_)) => {
+                self.report(lm.span(), lf, "the position must be three finite numbers");
+                return None;
+            }
+            _ => {
+                self.report(lm.span(), lf, "give exactly one of `vertex` or `position`");
+                return None;
+            }
+        };
+        Some(LandmarkDef {
+            name: l.name.clone(),
+            at,
+            radius,
+            declared_at: self.source.at(lm.span()),
+        })
     }
 
     pub(super) fn warnings(
