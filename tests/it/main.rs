@@ -1,5 +1,6 @@
 //! The single integration-test binary: one link step for every suite.
 
+mod architecture;
 mod cli;
 mod corpus;
 mod daemon;
