@@ -555,25 +555,32 @@ def build(bpy, ns):
     root.objects.link(sun)
 
     bg = (0.92, 0.92, 0.90)
-    world = bpy.data.worlds.new("kindred world")
-    world.color = bg
-    if bpy.app.version < (5, 0, 0):
-        world.use_nodes = True
-    try:
-        if world.node_tree is not None:
-            for node in world.node_tree.nodes:
-                if node.type == "BACKGROUND":
-                    node.inputs["Color"].default_value = bg + (1.0,)
-                    node.inputs["Strength"].default_value = 1.0
-    except Exception:
-        pass
-    scene.world = world
+    scene.world = plain_world(bpy, "kindred world", bg, bg, 1.0)
 
     still_settings(scene, W, H, transparent=False)
     shading = scene.display.shading
     shading.light = "STUDIO"
     shading.color_type = "MATERIAL"
     return m, people
+
+
+def plain_world(bpy, name, colour, background, strength):
+    """A world of one colour: `colour` for Workbench, and a background node of
+    `background` at `strength` for EEVEE and Cycles (node worlds are always
+    on from 5.0, opt-in before)."""
+    world = bpy.data.worlds.new(name)
+    world.color = colour
+    if bpy.app.version < (5, 0, 0):
+        world.use_nodes = True
+    try:
+        if world.node_tree is not None:
+            for node in world.node_tree.nodes:
+                if node.type == "BACKGROUND":
+                    node.inputs["Color"].default_value = tuple(background) + (1.0,)
+                    node.inputs["Strength"].default_value = strength
+    except Exception:
+        pass
+    return world
 
 
 def still_settings(scene, width, height, transparent):
@@ -800,19 +807,7 @@ def portrait_scene(bpy, ns):
         lo.parent = cam
         light_towards(lo, direction)
         lo["kindred_direction"] = list(direction)
-    world = bpy.data.worlds.new("kindred portrait world")
-    world.color = (0.25, 0.25, 0.25)
-    if bpy.app.version < (5, 0, 0):
-        world.use_nodes = True
-    try:
-        if world.node_tree is not None:
-            for node in world.node_tree.nodes:
-                if node.type == "BACKGROUND":
-                    node.inputs["Color"].default_value = (0.5, 0.5, 0.5, 1.0)
-                    node.inputs["Strength"].default_value = 0.25
-    except Exception:
-        pass
-    s.world = world
+    s.world = plain_world(bpy, "kindred portrait world", (0.25, 0.25, 0.25), (0.5, 0.5, 0.5), 0.25)
     set_engine(bpy, s, ns.engine, ns.samples)
     sh = s.display.shading
     sh.light = "STUDIO"

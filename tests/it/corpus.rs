@@ -110,12 +110,17 @@ pub fn patch_json(glb: &[u8], f: impl FnOnce(&mut serde_json::Value)) -> Vec<u8>
     let mut json: serde_json::Value =
         serde_json::from_slice(&glb[20..20 + json_len]).expect("GLB JSON");
     f(&mut json);
-    let mut text = serde_json::to_vec(&json).expect("JSON");
+    glb_container(&json, &glb[20 + json_len..])
+}
+
+/// A GLB: the header, the JSON chunk (padded with spaces to 4 bytes), then
+/// `chunks` (the following chunks, already framed) as they are.
+pub fn glb_container(json: &serde_json::Value, chunks: &[u8]) -> Vec<u8> {
+    let mut text = serde_json::to_vec(json).expect("JSON");
     while !text.len().is_multiple_of(4) {
         text.push(b' ');
     }
-    let bin = &glb[20 + json_len..];
-    let total = 12 + 8 + text.len() + bin.len();
+    let total = 12 + 8 + text.len() + chunks.len();
     let mut out = Vec::with_capacity(total);
     out.extend_from_slice(b"glTF");
     out.extend_from_slice(&2u32.to_le_bytes());
@@ -123,7 +128,7 @@ pub fn patch_json(glb: &[u8], f: impl FnOnce(&mut serde_json::Value)) -> Vec<u8>
     out.extend_from_slice(&(text.len() as u32).to_le_bytes());
     out.extend_from_slice(b"JSON");
     out.extend_from_slice(&text);
-    out.extend_from_slice(bin);
+    out.extend_from_slice(chunks);
     out
 }
 

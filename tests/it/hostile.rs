@@ -12,7 +12,9 @@ use std::process::{Command, Stdio};
 use kindred::error::exit;
 use kindred::mesh::glb;
 
-use crate::corpus::{expect_failure, expect_generated_failure, patch_json, temp_lineage};
+use crate::corpus::{
+    expect_failure, expect_generated_failure, glb_container, patch_json, temp_lineage,
+};
 use crate::support::{Run, kindred, root};
 
 const LINEAGE: u8 = exit::LINEAGE;
@@ -51,22 +53,11 @@ pub fn amplification_glb(index_bytes: usize) -> Vec<u8> {
         "scenes": [{ "nodes": [0] }],
         "scene": 0,
     });
-    let mut text = serde_json::to_vec(&json).expect("json");
-    while !text.len().is_multiple_of(4) {
-        text.push(b' ');
-    }
-    let total = 12 + 8 + text.len() + 8 + bin.len();
-    let mut out = Vec::with_capacity(total);
-    out.extend_from_slice(b"glTF");
-    out.extend_from_slice(&2u32.to_le_bytes());
-    out.extend_from_slice(&(total as u32).to_le_bytes());
-    out.extend_from_slice(&(text.len() as u32).to_le_bytes());
-    out.extend_from_slice(b"JSON");
-    out.extend_from_slice(&text);
-    out.extend_from_slice(&(bin.len() as u32).to_le_bytes());
-    out.extend_from_slice(b"BIN\0");
-    out.extend_from_slice(&bin);
-    out
+    let mut chunk = Vec::with_capacity(8 + bin.len());
+    chunk.extend_from_slice(&(bin.len() as u32).to_le_bytes());
+    chunk.extend_from_slice(b"BIN\0");
+    chunk.extend_from_slice(&bin);
+    glb_container(&json, &chunk)
 }
 
 /// 12 MiB of indices (a multiple of 3): about 12 GiB if each primitive decoded its own.
