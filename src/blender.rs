@@ -86,7 +86,7 @@ pub fn tree(options: &TreeOptions) -> Result<PathBuf> {
 /// asked for.
 pub fn tree_with_portraits(options: &TreeOptions, portraits: &PortraitOptions) -> Result<PathBuf> {
     let blender = find_blender(options.blender.as_deref())?;
-    let manifest = options.output.join(crate::output::MANIFEST);
+    let manifest = options.output.join(crate::manifest::MANIFEST);
     if !manifest.is_file() {
         return Err(Error::Usage(format!(
             "{} does not exist; run `kindred run` first",

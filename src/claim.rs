@@ -28,8 +28,9 @@ use std::io::{Read, Seek, Write};
 use std::path::{Path, PathBuf};
 
 use crate::error::{Error, Result};
+use crate::fingerprint::STATE;
 use crate::lineage::Lineage;
-use crate::output::{MANIFEST, STATE};
+use crate::manifest::MANIFEST;
 use crate::paths::absolute;
 
 /// The marker file that makes a folder kindred's output.

@@ -25,11 +25,6 @@ use std::path::{Path, PathBuf};
 use crate::claim::{Claim, MARKER, marker, sibling};
 use crate::error::{Error, Result};
 
-/// Name of the manifest.
-pub const MANIFEST: &str = "manifest.json";
-/// Name of the build-state file (fingerprints for incremental builds).
-pub const STATE: &str = ".kindred-state.json";
-
 /// A staging folder that becomes the claimed target on [`Staging::commit`].
 pub struct Staging {
     dir: PathBuf,
@@ -172,6 +167,7 @@ pub fn write_atomic(path: &Path, bytes: &[u8]) -> Result<()> {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::manifest::MANIFEST;
 
     fn lineage(dir: &Path) -> crate::lineage::Lineage {
         let text = "[lineage]\nname = \"l\"\nseed = 1\n[[founder]]\nid = \"a\"\nsex = \"male\"\ncolour = { skin_1 = [\"A\", \"a\"], skin_2 = [\"B\", \"b\"], eye_1 = [\"E\", \"e\"], eye_2 = [\"F\", \"f\"] }\n";

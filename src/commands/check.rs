@@ -3,9 +3,9 @@
 use std::io::Write;
 use std::path::Path;
 
-use crate::build::{load_assets, mesh_error, model};
 use crate::config;
 use crate::error::{Error, Result};
+use crate::mesh::assets::{load_assets, mesh_error, model};
 
 /// Loads and checks the lineage at `path` and its meshes; on success writes
 /// a summary, the warnings and how much founder variation no gene covers; on

@@ -2,11 +2,12 @@
 
 use std::path::{Path, PathBuf};
 
-use crate::build::{BuildOptions, BuildReport, build_claimed, load_assets, mesh_error, model};
+use crate::build::{BuildOptions, BuildReport, build_claimed};
 use crate::claim::Claim;
 use crate::config;
 use crate::error::Result;
 use crate::lineage::Lineage;
+use crate::mesh::assets::{load_assets, mesh_error, model};
 
 /// Loads, checks and builds the lineage at `path` into `options.out`.
 pub fn run(path: &Path, options: &BuildOptions) -> Result<BuildReport> {

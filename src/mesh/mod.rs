@@ -14,6 +14,8 @@
 //! Every founder shares one [`Topology`]; a mesh is then just its positions
 //! and normals, concatenated over primitives.
 
+pub mod assets;
+pub mod colours;
 pub mod decode;
 pub mod diagnostics;
 pub mod frames;

@@ -7,9 +7,9 @@ use std::path::{Path, PathBuf};
 use std::time::{Duration, SystemTime};
 
 use super::graph::Graph;
-use crate::build::{Assets, MeshProblem, load_assets_with};
 use crate::lineage::Lineage;
 use crate::mesh::MeshFile;
+use crate::mesh::assets::{Assets, MeshProblem, load_assets_with};
 use crate::mesh::glb;
 use crate::paths::absolute;
 

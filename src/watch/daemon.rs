@@ -15,11 +15,12 @@ use super::files::{
 use super::graph::Graph;
 use super::status::{Status, log, one_line};
 use super::{RETRY_EVERY, WatchOptions};
-use crate::build::{BuildOptions, BuildReport, build_claimed, mesh_error, model};
+use crate::build::{BuildOptions, BuildReport, build_claimed};
 use crate::claim::Claim;
 use crate::config;
 use crate::error::{Error, Location, Problem};
 use crate::lineage::Lineage;
+use crate::mesh::assets::{mesh_error, model};
 use crate::paths::absolute;
 
 /// One lineage file of the drop folder.

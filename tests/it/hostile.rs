@@ -114,7 +114,7 @@ fn founders_naming_one_file_read_it_once() {
     let (_tmp, path) = temp_lineage(|g| g.replace("meshes/b_female.glb", "meshes/a_male.glb"));
     let lineage = kindred::config::load(&path).expect("loads");
     let mut reads = 0;
-    let assets = kindred::build::load_assets_with(&lineage, &mut |p| {
+    let assets = kindred::mesh::assets::load_assets_with(&lineage, &mut |p| {
         reads += 1;
         glb::read_file(p)
     })

@@ -6,10 +6,10 @@
 use std::collections::HashMap;
 
 use glam::Vec3;
-use kindred::build::{load_assets, model};
 use kindred::genetics::expression::{ShapeExpression, express_shape};
 use kindred::genetics::{GeneIndex, GeneKind, Sex};
 use kindred::lineage::{LandmarkAt, Lineage, RegionSource};
+use kindred::mesh::assets::{load_assets, model};
 use kindred::mesh::model::{Model, ModelInputs};
 use kindred::mesh::{MeshFile, Primitive, Topology};
 

@@ -5,7 +5,8 @@
 use std::collections::BTreeMap;
 use std::path::{Path, PathBuf};
 
-use kindred::build::{BuildOptions, build, load_assets, model};
+use kindred::build::{BuildOptions, build};
+use kindred::mesh::assets::{load_assets, model};
 
 use crate::support::lineage;
 

@@ -247,6 +247,13 @@ fn check_output(out: &Path) {
     assert_eq!(manifest["version"], 1);
     assert!(manifest["lineage"].is_string() && manifest["seed"].is_u64());
     let individuals = manifest["individuals"].as_array().expect("individuals");
+    // The typed reader (the one every Rust reader uses) reads what the writer wrote.
+    let typed = kindred::manifest::read(out).expect("kindred::manifest::read");
+    assert_eq!(typed.individuals.len(), individuals.len());
+    assert_eq!(
+        typed.couples.len(),
+        manifest["couples"].as_array().expect("couples").len()
+    );
     assert_eq!(individuals.len(), glbs(out).len(), "one GLB per individual");
     let by_id: BTreeMap<&str, &Value> = individuals
         .iter()

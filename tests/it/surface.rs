@@ -7,9 +7,9 @@
 //! each other.
 
 use glam::{Quat, Vec3};
-use kindred::build::{Assets, load_assets, model};
 use kindred::lineage::Lineage;
 use kindred::mesh::MeshFile;
+use kindred::mesh::assets::{Assets, load_assets, model};
 use kindred::mesh::model::Model;
 use kindred::mesh::quality::{SurfaceProbe, quantile};
 
