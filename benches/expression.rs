@@ -15,9 +15,9 @@ use std::path::{Path, PathBuf};
 
 use criterion::{Criterion, Throughput, criterion_group, criterion_main};
 use glam::Vec3;
-use kindred::build::{load_assets, model};
 use kindred::describe::express;
 use kindred::lineage::Lineage;
+use kindred::mesh::assets::{load_assets, model};
 use kindred::mesh::glb::{self, GlbContent};
 use kindred::mesh::model::Model;
 

@@ -53,7 +53,7 @@ pub struct BuildReport {
     pub reused: usize,
     /// Wall time.
     pub seconds: f64,
-    /// What the meshes hold that kindred dropped (see [`Assets::warnings`]).
+    /// What the meshes hold that kindred dropped (see [`crate::mesh::assets::Assets::warnings`]).
     pub warnings: Vec<Problem>,
 }
 
