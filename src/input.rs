@@ -102,6 +102,19 @@ pub fn read_text_limited(path: &Path, limit: u64) -> Result<Option<String>, Read
     Ok(String::from_utf8(read_limited(path, limit)?).ok())
 }
 
+/// The largest text file (TOML, JSON weight map) kindred reads.
+pub const MAX_TEXT_BYTES: u64 = 16 * 1024 * 1024;
+
+/// Reads a UTF-8 text file within [`MAX_TEXT_BYTES`]; on failure, the
+/// sentence to show, starting with `what` ("the weight map is not UTF-8…").
+pub fn read_text(path: &Path, what: &str) -> Result<String, String> {
+    match read_text_limited(path, MAX_TEXT_BYTES) {
+        Ok(Some(text)) => Ok(text),
+        Ok(None) => Err(format!("{what} is not UTF-8 text; save it as UTF-8")),
+        Err(e) => Err(format!("{what} {}", e.message())),
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

@@ -40,7 +40,7 @@ pub(crate) use suggest::closest;
 pub use genome::{DEFAULT_GENOME, MAX_GENES, MAX_LENGTH_CM, parse_genome};
 
 /// The largest TOML file kindred reads.
-pub const MAX_TOML_BYTES: u64 = 16 * 1024 * 1024;
+pub const MAX_TOML_BYTES: u64 = crate::input::MAX_TEXT_BYTES;
 
 /// How a lineage is loaded.
 #[derive(Clone, Debug, Default, PartialEq, Eq)]

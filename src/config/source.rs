@@ -6,8 +6,8 @@ use std::path::Path;
 
 use toml::Spanned;
 
+use super::Validator;
 use super::lines::LineIndex;
-use super::{MAX_TOML_BYTES, Validator};
 use crate::error::{Location, Problem};
 
 /// A TOML text with its path and line index, for turning spans into locations.
@@ -63,13 +63,7 @@ impl<'a> Source<'a> {
 
 /// Reads a UTF-8 input file within the size limit, as a problem on failure.
 pub(crate) fn read_text(path: &Path, what: &str) -> std::result::Result<String, Problem> {
-    use crate::input::read_text_limited;
-    let message = match read_text_limited(path, MAX_TOML_BYTES) {
-        Ok(Some(text)) => return Ok(text),
-        Ok(None) => format!("{what} is not UTF-8 text; save it as UTF-8"),
-        Err(e) => format!("{what} {}", e.message()),
-    };
-    Err(Problem::new(Location::file(path), "", message))
+    crate::input::read_text(path, what).map_err(|m| Problem::new(Location::file(path), "", m))
 }
 
 impl Validator<'_> {

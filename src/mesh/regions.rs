@@ -104,8 +104,8 @@ pub fn read_weight_map(
     let RegionSource::Weights(file) = &region.source else {
         return Ok(Vec::new());
     };
-    let text = crate::config::read_text(&file.path, "the weight map")
-        .map_err(|p| file.problem(field, format!("{} ({})", p.message, file.path.display())))?;
+    let text = crate::input::read_text(&file.path, "the weight map")
+        .map_err(|m| file.problem(field, format!("{m} ({})", file.path.display())))?;
     let values: Vec<f64> = serde_json::from_str(&text).map_err(|e| {
         file.problem(
             field,

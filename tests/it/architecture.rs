@@ -2,29 +2,14 @@
 
 use crate::support::root;
 
-/// "The genetics core does no I/O and cannot fail on valid data": nothing
-/// under `src/genetics/` names the file system, the process or the
-/// environment, nor reaches into the layers above it (config, meshes,
-/// outputs).
-#[test]
-fn the_genetics_core_does_no_io_and_reaches_no_layer_above() {
-    let forbidden = [
-        "std::fs",
-        "std::io",
-        "std::env",
-        "std::net",
-        "std::process",
-        "crate::config",
-        "crate::mesh",
-        "crate::build",
-        "crate::output",
-        "crate::commands",
-        "crate::watch",
-    ];
-    let dir = root().join("src/genetics");
+/// Lines of the `.rs` files directly under `src/<dir>` that name one of
+/// `forbidden` outside comments, as `path:line: name: line`. Asserts the
+/// folder holds at least `min_files` files, so a moved folder fails loudly.
+fn forbidden_uses(dir: &str, forbidden: &[&str], min_files: usize) -> Vec<String> {
+    let dir = root().join("src").join(dir);
     let mut files = 0;
     let mut found = Vec::new();
-    for entry in std::fs::read_dir(&dir).expect("src/genetics") {
+    for entry in std::fs::read_dir(&dir).expect("source folder") {
         let path = entry.expect("entry").path();
         if path.extension().is_none_or(|e| e != "rs") {
             continue;
@@ -46,10 +31,61 @@ fn the_genetics_core_does_no_io_and_reaches_no_layer_above() {
             }
         }
     }
-    assert!(files >= 5, "fixture: only {files} files under src/genetics");
+    assert!(
+        files >= min_files,
+        "fixture: only {files} files under {}",
+        dir.display()
+    );
+    found
+}
+
+/// "The genetics core does no I/O and cannot fail on valid data": nothing
+/// under `src/genetics/` names the file system, the process or the
+/// environment, nor reaches into the layers above it (config, meshes,
+/// outputs).
+#[test]
+fn the_genetics_core_does_no_io_and_reaches_no_layer_above() {
+    let found = forbidden_uses(
+        "genetics",
+        &[
+            "std::fs",
+            "std::io",
+            "std::env",
+            "std::net",
+            "std::process",
+            "crate::config",
+            "crate::mesh",
+            "crate::build",
+            "crate::output",
+            "crate::commands",
+            "crate::watch",
+        ],
+        5,
+    );
     assert!(
         found.is_empty(),
         "the genetics core reaches out:\n{}",
+        found.join("\n")
+    );
+}
+
+/// Meshes are read and expressed from the validated [`kindred::lineage`],
+/// never from the TOML layer, and know nothing of the frontends.
+#[test]
+fn the_mesh_layer_reads_no_config_and_no_frontend() {
+    let found = forbidden_uses(
+        "mesh",
+        &[
+            "crate::config",
+            "crate::build",
+            "crate::commands",
+            "crate::watch",
+        ],
+        8,
+    );
+    assert!(
+        found.is_empty(),
+        "the mesh layer reaches up:\n{}",
         found.join("\n")
     );
 }
