@@ -21,6 +21,18 @@ pub const MAX_INDIVIDUALS: usize = 100_000;
 /// The longest id (ids become file names).
 pub const MAX_ID_LEN: usize = 64;
 
+/// Whether `id` may name an individual or a lineage: 1 to [`MAX_ID_LEN`]
+/// ASCII letters, digits, `_`, `-` or `.`, not starting with `.`, so that it
+/// is a safe file name everywhere (`individuals/<id>.glb`, `out/<name>`).
+pub fn is_valid_id(id: &str) -> bool {
+    !id.is_empty()
+        && id.len() <= MAX_ID_LEN
+        && !id.starts_with('.')
+        && id
+            .chars()
+            .all(|c| c.is_ascii_alphanumeric() || matches!(c, '_' | '-' | '.'))
+}
+
 /// A file named by the lineage, resolved, with where it was named.
 #[derive(Clone, Debug, PartialEq)]
 pub struct FileRef {

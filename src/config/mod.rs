@@ -12,6 +12,7 @@
 //! regions); `field.rs` builds the field paths problems name, `convert.rs`
 //! turns the schema's enums into the domain's.
 
+pub mod raw;
 pub mod schema;
 
 mod confine;

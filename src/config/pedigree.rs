@@ -185,12 +185,7 @@ impl Validator<'_> {
     /// Ids become file names: keep them portable.
     pub(super) fn check_id(&mut self, id: &Spanned<String>, field: &str) {
         let s = id.get_ref();
-        let ok = !s.is_empty()
-            && s.len() <= MAX_ID_LEN
-            && !s.starts_with('.')
-            && s.chars()
-                .all(|c| c.is_ascii_alphanumeric() || matches!(c, '_' | '-' | '.'));
-        if !ok {
+        if !crate::lineage::is_valid_id(s) {
             self.report(
                 id.span(),
                 field,
