@@ -28,6 +28,24 @@ struct Cli {
     command: Command,
 }
 
+/// Where the files a lineage names may be, for every command that reads a lineage.
+#[derive(clap::Args, Clone, Copy, Debug)]
+struct Confinement {
+    /// Allow paths that lead outside the lineage's folder (absolute, `..`, symlinks).
+    #[arg(long)]
+    allow_outside: bool,
+}
+
+impl Confinement {
+    /// The library's load options: the lineage's own folder, unless allowed out.
+    fn load_options(self) -> config::LoadOptions {
+        config::LoadOptions {
+            root: None,
+            allow_outside: self.allow_outside,
+        }
+    }
+}
+
 #[derive(Subcommand)]
 enum Command {
     /// Breed a lineage and write one GLB per individual and a manifest.
@@ -43,9 +61,8 @@ enum Command {
         /// No progress bar or summary line.
         #[arg(long, short)]
         quiet: bool,
-        /// Allow paths that lead outside the lineage's folder (absolute, `..`, symlinks).
-        #[arg(long)]
-        allow_outside: bool,
+        #[command(flatten)]
+        confinement: Confinement,
     },
     /// Import a run's output into Blender as a family tree (.blend, optional PNG preview and head portraits).
     Tree {
@@ -80,9 +97,8 @@ enum Command {
     Check {
         /// The lineage TOML.
         lineage: PathBuf,
-        /// Allow paths that lead outside the lineage's folder (absolute, `..`, symlinks).
-        #[arg(long)]
-        allow_outside: bool,
+        #[command(flatten)]
+        confinement: Confinement,
     },
     /// Simulate children of any two individuals and print the distribution of
     /// genotypes and phenotypes.
@@ -101,9 +117,8 @@ enum Command {
         /// One JSON object per child and line instead of the table.
         #[arg(long)]
         json: bool,
-        /// Allow paths that lead outside the lineage's folder (absolute, `..`, symlinks).
-        #[arg(long)]
-        allow_outside: bool,
+        #[command(flatten)]
+        confinement: Confinement,
     },
     /// Watch a drop folder: build every lineage TOML in it, then rebuild what
     /// each change affects (see SPEC section 7). Stops on Ctrl-C / SIGTERM.
@@ -139,9 +154,8 @@ enum Command {
         lineage: PathBuf,
         /// The individual's id.
         id: String,
-        /// Allow paths that lead outside the lineage's folder (absolute, `..`, symlinks).
-        #[arg(long)]
-        allow_outside: bool,
+        #[command(flatten)]
+        confinement: Confinement,
     },
 }
 
@@ -171,8 +185,8 @@ fn run_cli() -> ExitCode {
             out,
             jobs,
             quiet,
-            allow_outside,
-        } => run(&lineage, out, jobs, quiet, &load_options(allow_outside)),
+            confinement,
+        } => run(&lineage, out, jobs, quiet, &confinement.load_options()),
         Command::Tree {
             output,
             blend,
@@ -202,16 +216,16 @@ fn run_cli() -> ExitCode {
         }),
         Command::Check {
             lineage,
-            allow_outside,
-        } => commands::check_with(&lineage, &load_options(allow_outside), &mut out),
+            confinement,
+        } => commands::check_with(&lineage, &confinement.load_options(), &mut out),
         Command::Cross {
             lineage,
             father,
             mother,
             count,
             json,
-            allow_outside,
-        } => config::load_with(&lineage, &load_options(allow_outside)).and_then(|l| {
+            confinement,
+        } => config::load_with(&lineage, &confinement.load_options()).and_then(|l| {
             commands::cross(
                 &l,
                 &commands::CrossOptions {
@@ -243,8 +257,8 @@ fn run_cli() -> ExitCode {
         Command::Inspect {
             lineage,
             id,
-            allow_outside,
-        } => config::load_with(&lineage, &load_options(allow_outside))
+            confinement,
+        } => config::load_with(&lineage, &confinement.load_options())
             .and_then(|l| commands::inspect(&l, &id, &mut out)),
     };
     let _ = out.flush();
@@ -307,14 +321,6 @@ fn watch(options: kindred::watch::WatchOptions) -> kindred::Result<()> {
         }
     }
     kindred::watch::watch(&options, &shutdown)
-}
-
-/// Path confinement for the lineage's files: its own folder, unless allowed out.
-fn load_options(allow_outside: bool) -> config::LoadOptions {
-    config::LoadOptions {
-        root: None,
-        allow_outside,
-    }
 }
 
 /// Prints an error and its chain of causes to stderr.
