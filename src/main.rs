@@ -217,7 +217,7 @@ fn run_cli() -> ExitCode {
         Command::Check {
             lineage,
             confinement,
-        } => commands::check_with(&lineage, &confinement.load_options(), &mut out),
+        } => commands::check(&lineage, &confinement.load_options(), &mut out),
         Command::Cross {
             lineage,
             father,

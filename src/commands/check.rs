@@ -9,13 +9,8 @@ use crate::mesh::assets::{load_assets, mesh_error, model};
 
 /// Loads and checks the lineage at `path` and its meshes; on success writes
 /// a summary, the warnings and how much founder variation no gene covers; on
-/// failure returns every problem.
-pub fn check(path: &Path, out: &mut dyn Write) -> Result<()> {
-    check_with(path, &config::LoadOptions::default(), out)
-}
-
-/// [`check`], loading the lineage with `load` (path confinement).
-pub fn check_with(path: &Path, load: &config::LoadOptions, out: &mut dyn Write) -> Result<()> {
+/// failure returns every problem. `load` confines the lineage's paths.
+pub fn check(path: &Path, load: &config::LoadOptions, out: &mut dyn Write) -> Result<()> {
     let lineage = config::load_with(path, load)?;
     let pedigree = &lineage.pedigree;
     let founders = pedigree.founders().count();

@@ -8,7 +8,7 @@ mod cross;
 mod inspect;
 mod run;
 
-pub use check::{check, check_with};
+pub use check::check;
 pub use cross::{CrossOptions, MAX_COUNT, cross};
 pub use inspect::inspect;
-pub use run::{default_out, run, run_lineage, run_with};
+pub use run::{default_out, run, run_lineage};

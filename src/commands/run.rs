@@ -11,16 +11,7 @@ use crate::mesh::assets::{load_assets, mesh_error, model};
 
 /// Loads, checks and builds the lineage at `path` into `options.out`.
 pub fn run(path: &Path, options: &BuildOptions) -> Result<BuildReport> {
-    run_with(path, &config::LoadOptions::default(), options)
-}
-
-/// [`run`], loading the lineage with `load` (path confinement).
-pub fn run_with(
-    path: &Path,
-    load: &config::LoadOptions,
-    options: &BuildOptions,
-) -> Result<BuildReport> {
-    run_lineage(&config::load_with(path, load)?, options)
+    run_lineage(&config::load(path)?, options)
 }
 
 /// Builds an already loaded lineage into `options.out`. The output folder
