@@ -20,9 +20,9 @@ fn root() -> PathBuf {
     PathBuf::from(env!("CARGO_MANIFEST_DIR"))
 }
 
-/// `examples/.bench/n<N>.toml`, generated if missing.
+/// `target/bench-lineages/n<N>.toml`, generated if missing.
 fn lineage(n: usize) -> PathBuf {
-    let path = root().join(format!("examples/.bench/n{n}.toml"));
+    let path = root().join(format!("target/bench-lineages/n{n}.toml"));
     if !path.is_file() {
         let status = Command::new("python3")
             .arg(root().join("scripts/make_lineage.py"))

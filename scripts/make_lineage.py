@@ -4,11 +4,10 @@ MakeHuman founders of examples/founders.
 
 Usage: scripts/make_lineage.py N OUT.toml
 
-OUT.toml should sit directly in examples/ or in a folder of it (e.g.
-examples/.bench/n1000.toml): founder and region paths are written relative to
-the lineage file and must not leave the lineage's folder, so when OUT is not
-examples/ itself the founders and the regions TOML are copied next to it
-(hard links when possible). A generated folder gets a `.gitignore` of `*`.
+OUT.toml may sit anywhere (the benchmarks use target/bench-lineages/): founder
+and region paths are written relative to the lineage file and must not leave
+the lineage's folder, so when OUT is not in examples/ itself the founders and
+the regions TOML are copied next to it (hard links when possible). A generated folder gets a `.gitignore` of `*`.
 
 The pedigree: the 11 founders (6 male, 5 female) pair up into couples; each
 generation's children pair up (male x female, never siblings) into the next

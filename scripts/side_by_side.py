@@ -82,7 +82,7 @@ def fresh(path):
 
 
 def lineage_for(n):
-    path = os.path.join(ROOT, "examples", ".bench", f"n{n}.toml")
+    path = os.path.join(ROOT, "target", "bench-lineages", f"n{n}.toml")
     if not os.path.exists(path):
         subprocess.run(
             [sys.executable, os.path.join(ROOT, "scripts", "make_lineage.py"), str(n), path],

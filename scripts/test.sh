@@ -13,6 +13,8 @@ echo "[test] cargo fmt --check"
 cargo fmt --all -- --check
 echo "[test] cargo clippy"
 cargo clippy --all-targets --locked -- -D warnings
+echo "[test] cargo doc (warnings are errors)"
+RUSTDOCFLAGS="-D warnings" cargo doc --no-deps --locked
 echo "[test] cargo test"
 cargo test --locked --all-targets
 echo "[test] cargo build --release (for the Blender tests)"
