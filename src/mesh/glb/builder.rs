@@ -1,0 +1,200 @@
+//! The binary layout of a GLB being written: buffer views 4-byte aligned in
+//! order in one binary chunk, accessors over them, and the container (header,
+//! JSON chunk padded with spaces, binary chunk padded with zeros) written in
+//! one pass, each view's data converted in place: no intermediate buffers.
+//!
+//! Every GLB kindred writes goes through [`GlbBuilder`], so the layout rules
+//! live here once.
+
+use glam::Vec3;
+use gltf_json as json;
+use json::validation::Checked::Valid;
+use json::validation::USize64;
+
+/// Where one buffer view's bytes come from; filled straight into the output.
+#[derive(Clone, Copy, Debug)]
+pub enum ViewData<'a> {
+    /// `VEC3` of `f32`.
+    Vec3s(&'a [Vec3]),
+    /// `VEC2` of `f32`.
+    Vec2s(&'a [[f32; 2]]),
+    /// Scalars written as `u16` (each must fit).
+    U16s(&'a [u32]),
+    /// Scalars written as `u32`.
+    U32s(&'a [u32]),
+}
+
+impl ViewData<'_> {
+    /// Length in bytes.
+    pub fn byte_len(&self) -> usize {
+        match self {
+            ViewData::Vec3s(v) => v.len() * 12,
+            ViewData::Vec2s(v) => v.len() * 8,
+            ViewData::U16s(v) => v.len() * 2,
+            ViewData::U32s(v) => v.len() * 4,
+        }
+    }
+
+    /// Writes the little-endian bytes into `dst` (exactly [`Self::byte_len`] long).
+    fn fill(&self, dst: &mut [u8]) {
+        match self {
+            ViewData::Vec3s(v) => {
+                for (d, v) in dst.chunks_exact_mut(12).zip(*v) {
+                    d[0..4].copy_from_slice(&v.x.to_le_bytes());
+                    d[4..8].copy_from_slice(&v.y.to_le_bytes());
+                    d[8..12].copy_from_slice(&v.z.to_le_bytes());
+                }
+            }
+            ViewData::Vec2s(v) => {
+                for (d, uv) in dst.chunks_exact_mut(8).zip(*v) {
+                    d[0..4].copy_from_slice(&uv[0].to_le_bytes());
+                    d[4..8].copy_from_slice(&uv[1].to_le_bytes());
+                }
+            }
+            ViewData::U16s(v) => {
+                for (d, &i) in dst.chunks_exact_mut(2).zip(*v) {
+                    d.copy_from_slice(&(i as u16).to_le_bytes());
+                }
+            }
+            ViewData::U32s(v) => {
+                for (d, &i) in dst.chunks_exact_mut(4).zip(*v) {
+                    d.copy_from_slice(&i.to_le_bytes());
+                }
+            }
+        }
+    }
+}
+
+/// A glTF document and the binary chunk it describes, built view by view.
+pub struct GlbBuilder<'a> {
+    /// The document; callers add meshes, nodes and materials to it.
+    pub root: json::Root,
+    views: Vec<(usize, ViewData<'a>)>,
+    bin_len: usize,
+}
+
+impl<'a> GlbBuilder<'a> {
+    /// An empty document whose asset names kindred as its generator.
+    pub fn new() -> Self {
+        let root = json::Root {
+            asset: json::Asset {
+                generator: Some(format!("kindred {}", env!("CARGO_PKG_VERSION"))),
+                version: "2.0".into(),
+                ..Default::default()
+            },
+            ..Default::default()
+        };
+        Self {
+            root,
+            views: Vec::new(),
+            bin_len: 0,
+        }
+    }
+
+    /// Adds a buffer view holding `data` at the next 4-byte boundary.
+    pub fn view(
+        &mut self,
+        data: ViewData<'a>,
+        target: Option<json::buffer::Target>,
+    ) -> json::Index<json::buffer::View> {
+        let offset = self.bin_len.next_multiple_of(4);
+        self.bin_len = offset + data.byte_len();
+        let index = self.root.push(json::buffer::View {
+            buffer: json::Index::new(0),
+            byte_length: USize64::from(data.byte_len()),
+            byte_offset: Some(USize64::from(offset)),
+            byte_stride: None,
+            extensions: None,
+            extras: Default::default(),
+            name: None,
+            target: target.map(Valid),
+        });
+        self.views.push((offset, data));
+        index
+    }
+
+    /// Adds an accessor of `count` elements over a whole view; `bounds` are
+    /// its `(min, max)`.
+    pub fn accessor(
+        &mut self,
+        view: json::Index<json::buffer::View>,
+        count: usize,
+        component: json::accessor::ComponentType,
+        type_: json::accessor::Type,
+        bounds: Option<(serde_json::Value, serde_json::Value)>,
+    ) -> json::Index<json::Accessor> {
+        let (min, max) = bounds.unzip();
+        self.root.push(json::Accessor {
+            buffer_view: Some(view),
+            byte_offset: Some(USize64(0)),
+            count: USize64::from(count),
+            component_type: Valid(json::accessor::GenericComponentType(component)),
+            extensions: None,
+            extras: Default::default(),
+            type_: Valid(type_),
+            min,
+            max,
+            name: None,
+            normalized: false,
+            sparse: None,
+        })
+    }
+
+    /// Adds the view and the accessor for `data` in one step.
+    pub fn data(
+        &mut self,
+        data: ViewData<'a>,
+        target: Option<json::buffer::Target>,
+        bounds: Option<(serde_json::Value, serde_json::Value)>,
+    ) -> json::Index<json::Accessor> {
+        use json::accessor::{ComponentType, Type};
+        let (count, component, type_) = match data {
+            ViewData::Vec3s(v) => (v.len(), ComponentType::F32, Type::Vec3),
+            ViewData::Vec2s(v) => (v.len(), ComponentType::F32, Type::Vec2),
+            ViewData::U16s(v) => (v.len(), ComponentType::U16, Type::Scalar),
+            ViewData::U32s(v) => (v.len(), ComponentType::U32, Type::Scalar),
+        };
+        let view = self.view(data, target);
+        self.accessor(view, count, component, type_, bounds)
+    }
+
+    /// Writes the GLB into `out` (cleared first): the header, the JSON chunk
+    /// and the binary chunk with every view filled in place.
+    pub fn finish(mut self, out: &mut Vec<u8>) {
+        let bin_len = self.bin_len.next_multiple_of(4);
+        self.root.buffers.push(json::Buffer {
+            byte_length: USize64::from(bin_len),
+            extensions: None,
+            extras: Default::default(),
+            name: None,
+            uri: None,
+        });
+        // The container, as `gltf::binary::Glb::to_writer` lays it out.
+        let json_bytes = json::serialize::to_vec(&self.root).unwrap_or_default();
+        let json_padded = json_bytes.len().next_multiple_of(4);
+        let length = 12 + 8 + json_padded + 8 + bin_len;
+        out.clear();
+        out.reserve(length);
+        out.extend_from_slice(b"glTF");
+        out.extend_from_slice(&2u32.to_le_bytes());
+        out.extend_from_slice(&(length as u32).to_le_bytes());
+        out.extend_from_slice(&(json_padded as u32).to_le_bytes());
+        out.extend_from_slice(b"JSON");
+        out.extend_from_slice(&json_bytes);
+        out.resize(20 + json_padded, b' ');
+        out.extend_from_slice(&(bin_len as u32).to_le_bytes());
+        out.extend_from_slice(b"BIN\0");
+        let start = out.len();
+        out.resize(start + bin_len, 0);
+        let bin = &mut out[start..];
+        for (offset, data) in &self.views {
+            data.fill(&mut bin[*offset..*offset + data.byte_len()]);
+        }
+    }
+}
+
+impl Default for GlbBuilder<'_> {
+    fn default() -> Self {
+        Self::new()
+    }
+}

@@ -1,0 +1,154 @@
+//! Writing one individual's GLB: the shared topology with the individual's
+//! positions, normals and material colours, one mesh and one node named by
+//! its id, with kindred's extras, and exact POSITION bounds.
+
+use glam::Vec3;
+use gltf_json as json;
+use json::validation::Checked::Valid;
+
+use super::builder::{GlbBuilder, ViewData};
+use crate::mesh::Topology;
+
+/// What goes into one individual's GLB.
+pub struct GlbContent<'a> {
+    /// Topology and materials shared by every individual.
+    pub topology: &'a Topology,
+    /// Vertex positions, concatenated over primitives.
+    pub positions: &'a [Vec3],
+    /// Unit normals, concatenated over primitives.
+    pub normals: &'a [Vec3],
+    /// The node (and mesh) name: the individual's id.
+    pub name: &'a str,
+    /// Node extras, as a JSON value.
+    pub extras: &'a serde_json::Value,
+    /// Base colour overrides: `(material index, rgba)`.
+    pub colours: &'a [(usize, [f32; 4])],
+}
+
+/// Exact component-wise bounds of `positions`, as one sequential pass of
+/// `min`/`max` gives them. Four independent chains hide the latency of
+/// `min`/`max`; a non-zero, non-NaN extreme does not depend on the order, and
+/// otherwise (where the sign of a zero could) the sequential pass decides.
+pub fn bounds(positions: &[Vec3]) -> (Vec3, Vec3) {
+    let sequential = || {
+        let (mut lo, mut hi) = (Vec3::splat(f32::INFINITY), Vec3::splat(f32::NEG_INFINITY));
+        for v in positions {
+            lo = lo.min(*v);
+            hi = hi.max(*v);
+        }
+        (lo, hi)
+    };
+    let mut lo = [Vec3::splat(f32::INFINITY); 4];
+    let mut hi = [Vec3::splat(f32::NEG_INFINITY); 4];
+    let chunks = positions.chunks_exact(4);
+    let rest = chunks.remainder();
+    for c in chunks {
+        for k in 0..4 {
+            lo[k] = lo[k].min(c[k]);
+            hi[k] = hi[k].max(c[k]);
+        }
+    }
+    let (mut l, mut h) = (
+        lo[0].min(lo[1]).min(lo[2].min(lo[3])),
+        hi[0].max(hi[1]).max(hi[2].max(hi[3])),
+    );
+    for v in rest {
+        l = l.min(*v);
+        h = h.max(*v);
+    }
+    let ambiguous = |b: Vec3| b.to_array().iter().any(|c| *c == 0.0 || c.is_nan());
+    if ambiguous(l) || ambiguous(h) {
+        return sequential();
+    }
+    (l, h)
+}
+
+/// Encodes one individual as a GLB into `out` (cleared first).
+pub fn write(content: &GlbContent<'_>, out: &mut Vec<u8>) {
+    use json::buffer::Target::{ArrayBuffer, ElementArrayBuffer};
+    let topology = content.topology;
+    let mut glb = GlbBuilder::new();
+    let mut primitives = Vec::new();
+    for p in &topology.primitives {
+        let range = p.vertices.clone();
+        let positions = &content.positions[range.clone()];
+        let (lo, hi) = bounds(positions);
+        let bounds = (
+            serde_json::json!(lo.to_array()),
+            serde_json::json!(hi.to_array()),
+        );
+        let pos = glb.data(ViewData::Vec3s(positions), Some(ArrayBuffer), Some(bounds));
+        let nor = glb.data(
+            ViewData::Vec3s(&content.normals[range.clone()]),
+            Some(ArrayBuffer),
+            None,
+        );
+        let mut attributes = std::collections::BTreeMap::new();
+        attributes.insert(Valid(json::mesh::Semantic::Positions), pos);
+        attributes.insert(Valid(json::mesh::Semantic::Normals), nor);
+        if let Some(uvs) = &p.uvs {
+            let tex = glb.data(ViewData::Vec2s(uvs), Some(ArrayBuffer), None);
+            attributes.insert(Valid(json::mesh::Semantic::TexCoords(0)), tex);
+        }
+        let indices = if positions.len() <= usize::from(u16::MAX) {
+            ViewData::U16s(&p.indices)
+        } else {
+            ViewData::U32s(&p.indices)
+        };
+        let indices = glb.data(indices, Some(ElementArrayBuffer), None);
+        primitives.push(json::mesh::Primitive {
+            attributes,
+            extensions: None,
+            extras: Default::default(),
+            indices: Some(indices),
+            material: p.material.map(|m| json::Index::new(m as u32)),
+            mode: Valid(json::mesh::Mode::Triangles),
+            targets: None,
+        });
+    }
+
+    let root = &mut glb.root;
+    root.materials = topology.materials.iter().map(untextured).collect();
+    for &(m, rgba) in content.colours {
+        if let Some(material) = root.materials.get_mut(m) {
+            material.pbr_metallic_roughness.base_color_factor =
+                json::material::PbrBaseColorFactor(rgba);
+        }
+    }
+    let mesh = root.push(json::Mesh {
+        extensions: None,
+        extras: Default::default(),
+        name: Some(content.name.to_string()),
+        primitives,
+        weights: None,
+    });
+    let extras = serde_json::value::to_raw_value(content.extras).ok();
+    let node = root.push(json::Node {
+        mesh: Some(mesh),
+        name: Some(content.name.to_string()),
+        extras,
+        ..Default::default()
+    });
+    let scene = root.push(json::Scene {
+        extensions: None,
+        extras: Default::default(),
+        name: None,
+        nodes: vec![node],
+    });
+    root.scene = Some(scene);
+    glb.finish(out);
+}
+
+/// A founder's material without textures (kindred writes no images) and
+/// without extensions that would refer to them.
+pub fn untextured(m: &json::Material) -> json::Material {
+    let mut m = m.clone();
+    m.pbr_metallic_roughness.base_color_texture = None;
+    m.pbr_metallic_roughness.metallic_roughness_texture = None;
+    m.pbr_metallic_roughness.extensions = None;
+    m.normal_texture = None;
+    m.occlusion_texture = None;
+    m.emissive_texture = None;
+    m.extensions = None;
+    m
+}
