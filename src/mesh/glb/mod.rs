@@ -1,5 +1,5 @@
-//! GLB files: reading founders ([`read`]) and writing individuals
-//! ([`write`]), with the binary layout every written GLB shares
+//! GLB files: reading founders ([`read()`]) and writing individuals
+//! ([`write()`]), with the binary layout every written GLB shares
 //! ([`builder`]).
 
 pub mod builder;
