@@ -42,8 +42,8 @@ fn assert_same(what: &str, a: &BTreeMap<PathBuf, Vec<u8>>, b: &BTreeMap<PathBuf,
 
 // ----------------------------------------------------------------- fixtures
 
-/// The synthetic founder files of tests/lineages/mesh/founders (all but draco.glb,
-/// which tests/lineages/mesh/founders/make_draco.py makes with Blender).
+/// The synthetic founder files of tests/lineages/mesh/founders (the bad
+/// inputs are the corpus's, `tests/corpus/`).
 fn fixture_files() -> Vec<(&'static str, Vec<u8>)> {
     let encode = |mesh: &kindred::mesh::MeshFile, name: &str| {
         let mut normals = Vec::new();
@@ -67,35 +67,7 @@ fn fixture_files() -> Vec<(&'static str, Vec<u8>)> {
     let base = grid(4, 3, false);
     let male = encode(&grid_founder(&base, Sex::Male, 7), "grid_male");
     let female = encode(&grid_founder(&base, Sex::Female, 8), "grid_female");
-    let truncated = female[..female.len() * 3 / 5].to_vec();
-    let other_triangles = encode(
-        &grid_founder(&grid(4, 3, true), Sex::Female, 8),
-        "grid_other_triangles",
-    );
-    let other_count = encode(
-        &grid_founder(&grid(5, 3, false), Sex::Female, 8),
-        "grid_other_count",
-    );
-    // A 1x1 PNG (signature, IHDR, IDAT, IEND).
-    let png: Vec<u8> = [
-        &b"\x89PNG\r\n\x1a\n"[..],
-        b"\0\0\0\x0dIHDR\0\0\0\x01\0\0\0\x01\x08\x06\0\0\0\x1f\x15\xc4\x89",
-        b"\0\0\0\x0dIDATx\x9cc\xf8\x0f\0\0\x01\x01\0\x05\x18\xd8N",
-        b"\0\0\0\0IEND\xaeB`\x82",
-    ]
-    .concat();
-    vec![
-        ("grid_male.glb", male),
-        ("grid_female.glb", female),
-        ("grid_truncated.glb", truncated),
-        ("grid_other_triangles.glb", other_triangles),
-        ("grid_other_count.glb", other_count),
-        ("png_image.glb", png),
-        (
-            "not_a_glb.glb",
-            b"This is a text file, not a mesh.\n".to_vec(),
-        ),
-    ]
+    vec![("grid_male.glb", male), ("grid_female.glb", female)]
 }
 
 /// The committed fixtures are what [`fixture_files`] makes
@@ -124,19 +96,8 @@ fn fixtures() {
 }
 
 #[test]
-fn fixtures_are_current_and_the_draco_one_is_compressed() {
+fn fixtures_are_current() {
     fixtures();
-    let draco = std::fs::read(root().join("tests/lineages/mesh/founders/draco.glb"))
-        .expect("tests/lineages/mesh/founders/draco.glb (make it with .venv/bin/python tests/lineages/mesh/founders/make_draco.py)");
-    assert_eq!(&draco[..4], b"glTF");
-    let json_len = u32::from_le_bytes(draco[12..16].try_into().unwrap()) as usize;
-    let json: Value = serde_json::from_slice(&draco[20..20 + json_len]).expect("json chunk");
-    assert!(
-        json["extensionsRequired"]
-            .to_string()
-            .contains("KHR_draco_mesh_compression"),
-        "draco.glb does not require KHR_draco_mesh_compression"
-    );
 }
 
 // ------------------------------------------------ the example lineages' runs
@@ -529,145 +490,7 @@ fn a_killed_run_leaves_the_previous_output_or_the_new_one_never_a_mix() {
     );
 }
 
-// ------------------------------------------------------------ 7. bad input
-
-/// Runs a bad lineage over an existing good output: exit `code`, stderr as
-/// the golden, the output untouched and nothing left beside it.
-fn bad(name: &str, code: i32, mentions: &[&str]) {
-    fixtures();
-    let dir = tempfile::tempdir().unwrap();
-    let out = dir.path().join("out");
-    run_ok("tests/lineages/mesh/good.toml", &out);
-    let before = snapshot(&out);
-    let lineage = format!("tests/lineages/mesh/bad_{name}.toml");
-    let r = run(&lineage, &out);
-    assert_eq!(r.code, code, "{lineage}: exit code; stderr: {}", r.stderr);
-    assert_eq!(r.stdout, "", "{lineage}: nothing on stdout");
-    assert!(
-        !r.stderr.contains("panicked"),
-        "{lineage}: kindred panicked: {}",
-        r.stderr
-    );
-    for m in mentions {
-        assert!(
-            r.stderr.contains(m),
-            "{lineage}: stderr should mention {m:?}: {}",
-            r.stderr
-        );
-    }
-    assert_same(
-        &format!("{lineage}: the previous output"),
-        &before,
-        &snapshot(&out),
-    );
-    assert!(
-        scratch_beside(&out).is_empty(),
-        "{lineage}: left beside the output: {:?}",
-        scratch_beside(&out)
-    );
-    golden(&format!("run/{name}.txt"), &r.stderr);
-}
-
-const EXIT_LINEAGE: i32 = kindred::error::exit::LINEAGE as i32;
-const EXIT_MESH: i32 = kindred::error::exit::MESH as i32;
-const EVE: &str = "founder \"eve\".mesh";
-
-#[test]
-fn bad_missing_founder_file() {
-    bad(
-        "missing_founder",
-        EXIT_MESH,
-        &[
-            "bad_missing_founder.toml:",
-            EVE,
-            "no_such_founder.glb",
-            "does not exist",
-        ],
-    );
-}
-
-#[test]
-fn bad_truncated_glb() {
-    bad(
-        "truncated",
-        EXIT_MESH,
-        &[
-            "bad_truncated.toml:",
-            EVE,
-            "grid_truncated.glb",
-            "truncated",
-        ],
-    );
-}
-
-#[test]
-fn bad_text_named_glb() {
-    bad(
-        "not_glb_text",
-        EXIT_MESH,
-        &["bad_not_glb_text.toml:", EVE, "not_a_glb.glb", "not a GLB"],
-    );
-}
-
-#[test]
-fn bad_png_named_glb() {
-    bad(
-        "not_glb_png",
-        EXIT_MESH,
-        &["bad_not_glb_png.toml:", EVE, "png_image.glb", "not a GLB"],
-    );
-}
-
-#[test]
-fn bad_topology_other_triangles() {
-    bad(
-        "topology_triangles",
-        EXIT_MESH,
-        &[
-            "bad_topology_triangles.toml:",
-            EVE,
-            "grid_other_triangles.glb",
-            "index buffer",
-        ],
-    );
-}
-
-#[test]
-fn bad_topology_other_vertex_count() {
-    bad(
-        "topology_vertices",
-        EXIT_MESH,
-        &[
-            "bad_topology_vertices.toml:",
-            EVE,
-            "grid_other_count.glb",
-            "15 vertices",
-        ],
-    );
-}
-
-#[test]
-fn bad_draco_compressed_founder() {
-    bad(
-        "draco",
-        EXIT_MESH,
-        &["bad_draco.toml:", EVE, "draco.glb", "Draco", "re-export"],
-    );
-}
-
-#[test]
-fn bad_landmark_out_of_range() {
-    bad(
-        "landmark_range",
-        EXIT_LINEAGE,
-        &[
-            "bad_landmark_range.toml:",
-            "region.nose.landmarks[0]",
-            "999",
-            "12 vertices",
-        ],
-    );
-}
+// ------------------------------------------------------------ 7. the grid lineage
 
 #[test]
 fn the_good_grid_lineage_runs_and_validates() {
