@@ -293,7 +293,7 @@ fn usage_errors_exit_2() {
 
 #[test]
 fn golden_mismatch_fails_with_a_diff() {
-    if std::env::var_os("KINDRED_BLESS").is_some() {
+    if crate::support::blessing() {
         return;
     }
     let result = std::panic::catch_unwind(|| golden("check_mendel.txt", "something else\n"));

@@ -76,21 +76,8 @@ fn fixtures() {
     static DONE: OnceLock<()> = OnceLock::new();
     DONE.get_or_init(|| {
         let dir = root().join("tests/lineages/mesh/founders");
-        let bless = std::env::var_os("KINDRED_BLESS").is_some_and(|v| v == "1");
         for (name, bytes) in fixture_files() {
-            let path = dir.join(name);
-            if bless {
-                std::fs::write(&path, &bytes).expect("write fixture");
-            } else {
-                let committed = std::fs::read(&path).unwrap_or_else(|_| {
-                    panic!("missing {}; run with KINDRED_BLESS=1", path.display())
-                });
-                assert!(
-                    committed == bytes,
-                    "{} is stale; run with KINDRED_BLESS=1",
-                    path.display()
-                );
-            }
+            crate::support::golden_file(&dir.join(name), &bytes);
         }
     });
 }

@@ -93,11 +93,18 @@ pub fn golden(name: &str, actual: &str) {
     golden_file(&root().join("tests/golden").join(name), actual.as_bytes());
 }
 
-/// Compares `actual` with the file at `path` (or, with `KINDRED_BLESS=1`,
-/// writes it when it differs). Fails with a line diff.
+/// Whether this run blesses (`KINDRED_BLESS=1`): every golden, digest and
+/// committed synthetic file is rewritten through [`golden_file`].
+pub fn blessing() -> bool {
+    std::env::var_os("KINDRED_BLESS").is_some_and(|v| v == "1")
+}
+
+/// Compares `actual` with the file at `path` (or, when [`blessing`],
+/// writes it when it differs). Fails with a line diff. The one bless
+/// routine of the test suite.
 #[track_caller]
 pub fn golden_file(path: &Path, actual: &[u8]) {
-    if std::env::var_os("KINDRED_BLESS").is_some_and(|v| v == "1") {
+    if blessing() {
         if std::fs::read(path).is_ok_and(|old| old == actual) {
             return;
         }
