@@ -3,17 +3,33 @@
 //! JSON chunk padded with spaces, binary chunk padded with zeros) written in
 //! one pass, each view's data converted in place: no intermediate buffers.
 //!
-//! Every GLB kindred writes goes through [`GlbBuilder`], so the layout rules
-//! live here once.
+//! Every GLB kindred writes (an individual, a crowd pack) is laid out by
+//! [`Bin`], so the layout rules live here once.
 
 use glam::Vec3;
 use gltf_json as json;
 use json::validation::Checked::Valid;
 use json::validation::USize64;
 
+/// `ARRAY_BUFFER`, the target of vertex attribute views.
+pub(crate) const ARRAY: json::buffer::Target = json::buffer::Target::ArrayBuffer;
+
+/// A document with kindred as its generator, to which a writer adds views,
+/// accessors, meshes and nodes.
+pub(crate) fn root() -> json::Root {
+    json::Root {
+        asset: json::Asset {
+            generator: Some(format!("kindred {}", env!("CARGO_PKG_VERSION"))),
+            version: "2.0".into(),
+            ..Default::default()
+        },
+        ..Default::default()
+    }
+}
+
 /// Where one buffer view's bytes come from; filled straight into the output.
 #[derive(Clone, Copy, Debug)]
-pub enum ViewData<'a> {
+pub(crate) enum ViewData<'a> {
     /// `VEC3` of `f32`.
     Vec3s(&'a [Vec3]),
     /// `VEC2` of `f32`.
@@ -26,7 +42,7 @@ pub enum ViewData<'a> {
 
 impl ViewData<'_> {
     /// Length in bytes.
-    pub fn byte_len(&self) -> usize {
+    pub(crate) fn len(&self) -> usize {
         match self {
             ViewData::Vec3s(v) => v.len() * 12,
             ViewData::Vec2s(v) => v.len() * 8,
@@ -35,8 +51,8 @@ impl ViewData<'_> {
         }
     }
 
-    /// Writes the little-endian bytes into `dst` (exactly [`Self::byte_len`] long).
-    fn fill(&self, dst: &mut [u8]) {
+    /// Writes the little-endian bytes into `dst` (exactly [`Self::len`] long).
+    pub(crate) fn fill(&self, dst: &mut [u8]) {
         match self {
             ViewData::Vec3s(v) => {
                 for (d, v) in dst.chunks_exact_mut(12).zip(*v) {
@@ -65,43 +81,28 @@ impl ViewData<'_> {
     }
 }
 
-/// A glTF document and the binary chunk it describes, built view by view.
-pub struct GlbBuilder<'a> {
-    /// The document; callers add meshes, nodes and materials to it.
-    pub root: json::Root,
+/// A GLB's binary chunk being laid out: views 4-byte aligned, in order, their
+/// bytes converted straight into the output by [`Bin::write`].
+#[derive(Default)]
+pub(crate) struct Bin<'a> {
     views: Vec<(usize, ViewData<'a>)>,
-    bin_len: usize,
+    len: usize,
 }
 
-impl<'a> GlbBuilder<'a> {
-    /// An empty document whose asset names kindred as its generator.
-    pub fn new() -> Self {
-        let root = json::Root {
-            asset: json::Asset {
-                generator: Some(format!("kindred {}", env!("CARGO_PKG_VERSION"))),
-                version: "2.0".into(),
-                ..Default::default()
-            },
-            ..Default::default()
-        };
-        Self {
-            root,
-            views: Vec::new(),
-            bin_len: 0,
-        }
-    }
-
-    /// Adds a buffer view holding `data` at the next 4-byte boundary.
-    pub fn view(
+impl<'a> Bin<'a> {
+    /// Lays out one view of `data` and adds it to `root` (`target` `None` for
+    /// views that are not vertex or index data, such as sparse accessors').
+    pub(crate) fn view(
         &mut self,
+        root: &mut json::Root,
         data: ViewData<'a>,
         target: Option<json::buffer::Target>,
     ) -> json::Index<json::buffer::View> {
-        let offset = self.bin_len.next_multiple_of(4);
-        self.bin_len = offset + data.byte_len();
-        let index = self.root.push(json::buffer::View {
+        let offset = self.len.next_multiple_of(4);
+        self.len = offset + data.len();
+        let index = root.push(json::buffer::View {
             buffer: json::Index::new(0),
-            byte_length: USize64::from(data.byte_len()),
+            byte_length: USize64::from(data.len()),
             byte_offset: Some(USize64::from(offset)),
             byte_stride: None,
             extensions: None,
@@ -113,64 +114,29 @@ impl<'a> GlbBuilder<'a> {
         index
     }
 
-    /// Adds an accessor of `count` elements over a whole view; `bounds` are
-    /// its `(min, max)`.
-    pub fn accessor(
-        &mut self,
-        view: json::Index<json::buffer::View>,
-        count: usize,
-        component: json::accessor::ComponentType,
-        type_: json::accessor::Type,
-        bounds: Option<(serde_json::Value, serde_json::Value)>,
-    ) -> json::Index<json::Accessor> {
-        let (min, max) = bounds.unzip();
-        self.root.push(json::Accessor {
-            buffer_view: Some(view),
-            byte_offset: Some(USize64(0)),
-            count: USize64::from(count),
-            component_type: Valid(json::accessor::GenericComponentType(component)),
-            extensions: None,
-            extras: Default::default(),
-            type_: Valid(type_),
-            min,
-            max,
-            name: None,
-            normalized: false,
-            sparse: None,
-        })
+    /// Length of the binary chunk, padded.
+    pub(crate) fn padded_len(&self) -> usize {
+        self.len.next_multiple_of(4)
     }
 
-    /// Adds the view and the accessor for `data` in one step.
-    pub fn data(
-        &mut self,
-        data: ViewData<'a>,
-        target: Option<json::buffer::Target>,
-        bounds: Option<(serde_json::Value, serde_json::Value)>,
-    ) -> json::Index<json::Accessor> {
-        use json::accessor::{ComponentType, Type};
-        let (count, component, type_) = match data {
-            ViewData::Vec3s(v) => (v.len(), ComponentType::F32, Type::Vec3),
-            ViewData::Vec2s(v) => (v.len(), ComponentType::F32, Type::Vec2),
-            ViewData::U16s(v) => (v.len(), ComponentType::U16, Type::Scalar),
-            ViewData::U32s(v) => (v.len(), ComponentType::U32, Type::Scalar),
-        };
-        let view = self.view(data, target);
-        self.accessor(view, count, component, type_, bounds)
-    }
-
-    /// Writes the GLB into `out` (cleared first): the header, the JSON chunk
-    /// and the binary chunk with every view filled in place.
-    pub fn finish(mut self, out: &mut Vec<u8>) {
-        let bin_len = self.bin_len.next_multiple_of(4);
-        self.root.buffers.push(json::Buffer {
-            byte_length: USize64::from(bin_len),
+    /// Adds the one buffer to `root` and serialises it.
+    pub(crate) fn finish(&self, root: &mut json::Root) -> Vec<u8> {
+        root.buffers.push(json::Buffer {
+            byte_length: USize64::from(self.padded_len()),
             extensions: None,
             extras: Default::default(),
             name: None,
             uri: None,
         });
-        // The container, as `gltf::binary::Glb::to_writer` lays it out.
-        let json_bytes = json::serialize::to_vec(&self.root).unwrap_or_default();
+        json::serialize::to_vec(root).unwrap_or_default()
+    }
+
+    /// Writes the container into `out` (cleared first), as
+    /// `gltf::binary::Glb::to_writer` lays it out: header, the JSON chunk
+    /// padded with spaces, the BIN chunk padded with zeros, each view
+    /// converted in place.
+    pub(crate) fn write(&self, json_bytes: &[u8], out: &mut Vec<u8>) {
+        let bin_len = self.padded_len();
         let json_padded = json_bytes.len().next_multiple_of(4);
         let length = 12 + 8 + json_padded + 8 + bin_len;
         out.clear();
@@ -180,7 +146,7 @@ impl<'a> GlbBuilder<'a> {
         out.extend_from_slice(&(length as u32).to_le_bytes());
         out.extend_from_slice(&(json_padded as u32).to_le_bytes());
         out.extend_from_slice(b"JSON");
-        out.extend_from_slice(&json_bytes);
+        out.extend_from_slice(json_bytes);
         out.resize(20 + json_padded, b' ');
         out.extend_from_slice(&(bin_len as u32).to_le_bytes());
         out.extend_from_slice(b"BIN\0");
@@ -188,13 +154,53 @@ impl<'a> GlbBuilder<'a> {
         out.resize(start + bin_len, 0);
         let bin = &mut out[start..];
         for (offset, data) in &self.views {
-            data.fill(&mut bin[*offset..*offset + data.byte_len()]);
+            data.fill(&mut bin[*offset..*offset + data.len()]);
         }
     }
 }
 
-impl Default for GlbBuilder<'_> {
-    fn default() -> Self {
-        Self::new()
-    }
+/// Adds an accessor to `root` (`view` `None`: all zeros, or sparse).
+pub(crate) fn accessor(
+    root: &mut json::Root,
+    view: Option<json::Index<json::buffer::View>>,
+    count: usize,
+    component: json::accessor::ComponentType,
+    type_: json::accessor::Type,
+    bounds: Option<(serde_json::Value, serde_json::Value)>,
+) -> json::Index<json::Accessor> {
+    let (min, max) = bounds.unzip();
+    root.push(json::Accessor {
+        buffer_view: view,
+        byte_offset: view.map(|_| USize64(0)),
+        count: USize64::from(count),
+        component_type: Valid(json::accessor::GenericComponentType(component)),
+        extensions: None,
+        extras: Default::default(),
+        type_: Valid(type_),
+        min,
+        max,
+        name: None,
+        normalized: false,
+        sparse: None,
+    })
+}
+
+/// Lays out `data` and adds an accessor over the whole view: the common case
+/// of one attribute or index array.
+pub(crate) fn data<'a>(
+    bin: &mut Bin<'a>,
+    root: &mut json::Root,
+    data: ViewData<'a>,
+    target: Option<json::buffer::Target>,
+    bounds: Option<(serde_json::Value, serde_json::Value)>,
+) -> json::Index<json::Accessor> {
+    use json::accessor::{ComponentType, Type};
+    let (count, component, type_) = match data {
+        ViewData::Vec3s(v) => (v.len(), ComponentType::F32, Type::Vec3),
+        ViewData::Vec2s(v) => (v.len(), ComponentType::F32, Type::Vec2),
+        ViewData::U16s(v) => (v.len(), ComponentType::U16, Type::Scalar),
+        ViewData::U32s(v) => (v.len(), ComponentType::U32, Type::Scalar),
+    };
+    let view = bin.view(root, data, target);
+    accessor(root, Some(view), count, component, type_, bounds)
 }

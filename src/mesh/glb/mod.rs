@@ -1,10 +1,10 @@
 //! GLB files: reading founders ([`read()`]) and writing individuals
 //! ([`write()`]), with the binary layout every written GLB shares
-//! ([`builder`]).
+//! (`builder.rs`: `Bin`, the one layout of views, accessors and the container).
 
-pub mod builder;
+mod builder;
 mod read;
 mod write;
 
 pub use read::{GlbError, MAX_GLB_BYTES, MAX_PRIMITIVES, MAX_VERTICES, read, read_file};
-pub use write::{GlbContent, bounds, untextured, write};
+pub use write::{GlbContent, write};

@@ -6,7 +6,7 @@ use glam::Vec3;
 use gltf_json as json;
 use json::validation::Checked::Valid;
 
-use super::builder::{GlbBuilder, ViewData};
+use super::builder::{self, ARRAY, Bin, ViewData, data};
 use crate::mesh::Topology;
 
 /// What goes into one individual's GLB.
@@ -29,7 +29,7 @@ pub struct GlbContent<'a> {
 /// `min`/`max` gives them. Four independent chains hide the latency of
 /// `min`/`max`; a non-zero, non-NaN extreme does not depend on the order, and
 /// otherwise (where the sign of a zero could) the sequential pass decides.
-pub fn bounds(positions: &[Vec3]) -> (Vec3, Vec3) {
+pub(crate) fn bounds(positions: &[Vec3]) -> (Vec3, Vec3) {
     let sequential = || {
         let (mut lo, mut hi) = (Vec3::splat(f32::INFINITY), Vec3::splat(f32::NEG_INFINITY));
         for v in positions {
@@ -65,9 +65,9 @@ pub fn bounds(positions: &[Vec3]) -> (Vec3, Vec3) {
 
 /// Encodes one individual as a GLB into `out` (cleared first).
 pub fn write(content: &GlbContent<'_>, out: &mut Vec<u8>) {
-    use json::buffer::Target::{ArrayBuffer, ElementArrayBuffer};
     let topology = content.topology;
-    let mut glb = GlbBuilder::new();
+    let mut root = builder::root();
+    let mut bin = Bin::default();
     let mut primitives = Vec::new();
     for p in &topology.primitives {
         let range = p.vertices.clone();
@@ -77,17 +77,25 @@ pub fn write(content: &GlbContent<'_>, out: &mut Vec<u8>) {
             serde_json::json!(lo.to_array()),
             serde_json::json!(hi.to_array()),
         );
-        let pos = glb.data(ViewData::Vec3s(positions), Some(ArrayBuffer), Some(bounds));
-        let nor = glb.data(
+        let pos = data(
+            &mut bin,
+            &mut root,
+            ViewData::Vec3s(positions),
+            Some(ARRAY),
+            Some(bounds),
+        );
+        let nor = data(
+            &mut bin,
+            &mut root,
             ViewData::Vec3s(&content.normals[range.clone()]),
-            Some(ArrayBuffer),
+            Some(ARRAY),
             None,
         );
         let mut attributes = std::collections::BTreeMap::new();
         attributes.insert(Valid(json::mesh::Semantic::Positions), pos);
         attributes.insert(Valid(json::mesh::Semantic::Normals), nor);
         if let Some(uvs) = &p.uvs {
-            let tex = glb.data(ViewData::Vec2s(uvs), Some(ArrayBuffer), None);
+            let tex = data(&mut bin, &mut root, ViewData::Vec2s(uvs), Some(ARRAY), None);
             attributes.insert(Valid(json::mesh::Semantic::TexCoords(0)), tex);
         }
         let indices = if positions.len() <= usize::from(u16::MAX) {
@@ -95,7 +103,13 @@ pub fn write(content: &GlbContent<'_>, out: &mut Vec<u8>) {
         } else {
             ViewData::U32s(&p.indices)
         };
-        let indices = glb.data(indices, Some(ElementArrayBuffer), None);
+        let indices = data(
+            &mut bin,
+            &mut root,
+            indices,
+            Some(json::buffer::Target::ElementArrayBuffer),
+            None,
+        );
         primitives.push(json::mesh::Primitive {
             attributes,
             extensions: None,
@@ -107,7 +121,6 @@ pub fn write(content: &GlbContent<'_>, out: &mut Vec<u8>) {
         });
     }
 
-    let root = &mut glb.root;
     root.materials = topology.materials.iter().map(untextured).collect();
     for &(m, rgba) in content.colours {
         if let Some(material) = root.materials.get_mut(m) {
@@ -136,12 +149,13 @@ pub fn write(content: &GlbContent<'_>, out: &mut Vec<u8>) {
         nodes: vec![node],
     });
     root.scene = Some(scene);
-    glb.finish(out);
+    let json_bytes = bin.finish(&mut root);
+    bin.write(&json_bytes, out);
 }
 
 /// A founder's material without textures (kindred writes no images) and
 /// without extensions that would refer to them.
-pub fn untextured(m: &json::Material) -> json::Material {
+pub(crate) fn untextured(m: &json::Material) -> json::Material {
     let mut m = m.clone();
     m.pbr_metallic_roughness.base_color_texture = None;
     m.pbr_metallic_roughness.metallic_roughness_texture = None;
