@@ -186,25 +186,30 @@ def main():
         side("gonion", sign, cand[np.argmax(X[cand])])
 
     both = lambda n: [f"{n}_l", f"{n}_r"]  # noqa: E731
-    # gene -> (landmarks, radius in metres, comment)
+    # gene -> (landmarks, radius in metres, comment). The radii are 1.6x the features'
+    # anatomical extent: in `landmark` expression a sphere moves rigidly with the linear
+    # falloff, which stretches the surface by about |shift| / R, and the founders' features
+    # differ by up to ~40% of the anatomical radii (mouth corners, eye corners, the 2.5x chin);
+    # at 1.6x every child of examples/case1 and case2 stays within kindred's stretch limit in
+    # both modes (tests/it/surface.rs).
     GENES = [
-        ("head_width", both("eurion"), 0.06, "eurion: most lateral skull points, 5.5-6.5 cm above the eye centres"),
-        ("face_height", ["nasion", "gnathion"], 0.035, "nasion (deepest nasal-root point) to gnathion (chin contour)"),
-        ("forehead_height", ["trichion", "glabella"], 0.03, "trichion (hairline, 5.5 cm above glabella on the profile), glabella"),
-        ("bizygomatic_width", both("zygion"), 0.03, "zygion: most lateral vertices of MakeHuman's cheek-bones targets"),
-        ("intercanthal_width", both("endocanthion"), 0.012, "endocanthion: inner eye corners (eye-corner2 targets)"),
-        ("eye_fissure_width", both("exocanthion") + both("endocanthion"), 0.012, "exocanthion (eye-corner1 targets) and endocanthion"),
-        ("eyebrow_height", both("superciliare"), 0.022, "superciliare: brow points above the eye centres"),
-        ("ear_length", both("superaurale") + both("subaurale"), 0.045, "superaurale/subaurale: ear-scale target vertices 3.5 cm above/below its centre"),
-        ("nose_width", both("alare"), 0.015, "alare: most lateral points of the nose wings (nose-flaring target)"),
-        ("nose_height", ["nasion", "subnasale"], 0.022, "nasion and subnasale (deepest profile point between nose and upper lip)"),
-        ("nose_protrusion", ["pronasale"], 0.022, "pronasale: most anterior point of the nose"),
-        ("mouth_width", both("cheilion"), 0.015, "cheilion: mouth corners (lateral ends of the lip-height targets)"),
-        ("upper_lip_height", ["labiale_superius"], 0.013, "labiale superius: most anterior upper-lip point on the profile"),
-        ("lower_lip_height", ["labiale_inferius"], 0.013, "labiale inferius: most anterior lower-lip point on the profile"),
-        ("chin_width", both("chin_lateral"), 0.04, "lateral chin points: move-weighted centres of the chin-width target per side"),
-        ("chin_height", ["pogonion", "gnathion"], 0.025, "pogonion (centre of the chin-prominent target, on the profile), gnathion"),
-        ("mandible_width", both("gonion"), 0.04, "gonion: jaw angles, most lateral points 2-5 cm below the ear lobes"),
+        ("head_width", both("eurion"), 0.096, "eurion: most lateral skull points, 5.5-6.5 cm above the eye centres"),
+        ("face_height", ["nasion", "gnathion"], 0.056, "nasion (deepest nasal-root point) to gnathion (chin contour)"),
+        ("forehead_height", ["trichion", "glabella"], 0.048, "trichion (hairline, 5.5 cm above glabella on the profile), glabella"),
+        ("bizygomatic_width", both("zygion"), 0.048, "zygion: most lateral vertices of MakeHuman's cheek-bones targets"),
+        ("intercanthal_width", both("endocanthion"), 0.0192, "endocanthion: inner eye corners (eye-corner2 targets)"),
+        ("eye_fissure_width", both("exocanthion") + both("endocanthion"), 0.0192, "exocanthion (eye-corner1 targets) and endocanthion"),
+        ("eyebrow_height", both("superciliare"), 0.0352, "superciliare: brow points above the eye centres"),
+        ("ear_length", both("superaurale") + both("subaurale"), 0.072, "superaurale/subaurale: ear-scale target vertices 3.5 cm above/below its centre"),
+        ("nose_width", both("alare"), 0.024, "alare: most lateral points of the nose wings (nose-flaring target)"),
+        ("nose_height", ["nasion", "subnasale"], 0.0352, "nasion and subnasale (deepest profile point between nose and upper lip)"),
+        ("nose_protrusion", ["pronasale"], 0.0352, "pronasale: most anterior point of the nose"),
+        ("mouth_width", both("cheilion"), 0.024, "cheilion: mouth corners (lateral ends of the lip-height targets)"),
+        ("upper_lip_height", ["labiale_superius"], 0.0208, "labiale superius: most anterior upper-lip point on the profile"),
+        ("lower_lip_height", ["labiale_inferius"], 0.0208, "labiale inferius: most anterior lower-lip point on the profile"),
+        ("chin_width", both("chin_lateral"), 0.064, "lateral chin points: move-weighted centres of the chin-width target per side"),
+        ("chin_height", ["pogonion", "gnathion"], 0.04, "pogonion (centre of the chin-prominent target, on the profile), gnathion"),
+        ("mandible_width", both("gonion"), 0.064, "gonion: jaw angles, most lateral points 2-5 cm below the ear lobes"),
     ]
 
     fmt = lambda p: "[" + ", ".join(f"{x:.4f}" for x in p) + "]"  # noqa: E731

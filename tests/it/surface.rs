@@ -181,11 +181,10 @@ fn every_child_of_case2_is_seamless_in_region_mode() {
     check_example("examples/case2.toml", "region");
 }
 
-// Not asserted: case2 in `landmark` mode. The paper's rigid sphere moves
-// with a linear falloff stretch the ramp by |shift| / R, and case2's
-// caricatures (a 2.5x chin-width target) shift the chin landmarks by ~40% of
-// their radius: 4 of 17 children reach a 99th-percentile stretch of
-// 0.30-0.37 (docs/expression.md). Region mode carries them seamlessly.
+#[test]
+fn every_child_of_case2_is_seamless_in_landmark_mode() {
+    check_example("examples/case2.toml", "landmark");
+}
 
 /// Moves founder `k` of a lineage rigidly and scales it: a few cm, a few
 /// degrees and a few per cent, different for every founder, about the
@@ -252,14 +251,23 @@ fn warnings(l: &Lineage) -> Vec<String> {
 
 /// case1 with its zones replaced by `regions` (inline `[region.*]` tables).
 fn case1_with_regions(regions: &str) -> Lineage {
-    let text = read("examples/case1.toml");
+    with_regions("examples/case1.toml", "region", regions)
+}
+
+/// An example in expression `mode` with its zones replaced by `regions`.
+fn with_regions(relative: &str, mode: &str, regions: &str) -> Lineage {
+    let text = read(relative).replacen(
+        "expression = \"region\"",
+        &format!("expression = \"{mode}\""),
+        1,
+    );
     let without = text.replacen("regions = \"makehuman/regions.toml\"\n", "", 1);
     assert_ne!(
         without, text,
-        "case1 no longer names makehuman/regions.toml"
+        "{relative} no longer names makehuman/regions.toml"
     );
     lineage_str(
-        "examples/case1.toml",
+        relative,
         &format!("{without}\n{regions}\n[region.body_shape]\nrest = true\n"),
     )
 }
@@ -331,7 +339,11 @@ fn check_says_what_kindred_does_with_founders_placed_apart() {
 
 #[test]
 fn check_warns_when_landmark_features_would_fold_the_surface() {
-    let w = warnings(&example("examples/case2.toml", "landmark"));
+    // wade's chin is 2.5x MakeHuman's wide-chin target: its lateral chin
+    // points sit farther from the others' than a 2 cm sphere.
+    let small =
+        "[region.chin_width]\nlandmarks = [{ vertex = 12773 }, { vertex = 5625 }]\nradius = 0.02\n";
+    let w = warnings(&with_regions("examples/case2.toml", "landmark", small));
     assert!(
         w.iter()
             .any(|w| w.contains("region.chin_width.landmarks[0]")
@@ -340,9 +352,16 @@ fn check_warns_when_landmark_features_would_fold_the_surface() {
         "{w:#?}"
     );
     assert!(
-        !warnings(&example("examples/case2.toml", "region"))
+        !warnings(&with_regions("examples/case2.toml", "region", small))
             .iter()
             .any(|w| w.contains("fold")),
         "region mode does not fold"
+    );
+    // The examples' zones are sized so that no landmark folds.
+    assert!(
+        !warnings(&example("examples/case2.toml", "landmark"))
+            .iter()
+            .any(|w| w.contains("fold")),
+        "examples/makehuman/regions.toml folds in landmark mode"
     );
 }
