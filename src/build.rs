@@ -561,6 +561,13 @@ fn srgb_to_linear(c: u8) -> f32 {
     SRGB_TO_LINEAR[usize::from(c)]
 }
 
+/// Linear to sRGB, the nearest entry of the same table (no `powf`).
+pub(crate) fn linear_to_srgb(x: f32) -> u8 {
+    let i = SRGB_TO_LINEAR.partition_point(|&v| v < x).min(255);
+    let nearer_below = i > 0 && x - SRGB_TO_LINEAR[i - 1] <= SRGB_TO_LINEAR[i] - x;
+    (if nearer_below { i - 1 } else { i }) as u8
+}
+
 /// Expresses (or, for founders, copies) one individual and encodes its GLB.
 fn encode(
     lineage: &Lineage,

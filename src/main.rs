@@ -76,6 +76,19 @@ enum Command {
         #[arg(long)]
         blender: Option<PathBuf>,
     },
+    /// Write a starter lineage for the founders of a drop folder (founders.json or its
+    /// GLBs): LINEAGE.toml, LINEAGE.genome.toml and LINEAGE.zones.toml, then check it.
+    Init {
+        /// The drop folder holding the founder GLBs (and the exporter's founders.json).
+        drop_dir: PathBuf,
+        /// The lineage file to write, NAME.toml, in DROP_DIR or a folder above it
+        /// (default: DROP_DIR/lineage.toml); the genome and zones files go beside it.
+        #[arg(long, value_name = "FILE")]
+        out: Option<PathBuf>,
+        /// Replace the three files if they exist (otherwise kindred init refuses).
+        #[arg(long)]
+        force: bool,
+    },
     /// Validate a lineage and its meshes and report every problem.
     Check {
         /// The lineage TOML.
@@ -200,6 +213,18 @@ fn run_cli() -> ExitCode {
         .map(|blend| {
             eprintln!("saved {}", blend.display());
         }),
+        Command::Init {
+            drop_dir,
+            out: file,
+            force,
+        } => commands::init(
+            &commands::InitOptions {
+                drop_dir,
+                out: file,
+                force,
+            },
+            &mut out,
+        ),
         Command::Check {
             lineage,
             allow_outside,

@@ -5,10 +5,12 @@
 
 mod check;
 mod cross;
+mod init;
 mod inspect;
 mod run;
 
 pub use check::{check, check_with};
 pub use cross::{CrossOptions, MAX_COUNT, cross};
+pub use init::{DEFAULT_FILE, InitOptions, init};
 pub use inspect::inspect;
 pub use run::{default_out, run, run_lineage, run_with};

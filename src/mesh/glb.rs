@@ -131,6 +131,17 @@ pub fn read(bytes: &[u8]) -> Result<MeshFile, GlbError> {
     })
 }
 
+/// The string `key` of the first node's extras that has it (Blender writes
+/// an object's custom properties there, e.g. `kindred_sex`), if any.
+pub fn node_extra(bytes: &[u8], key: &str) -> Option<String> {
+    let gltf = gltf::Gltf::from_slice(bytes).ok()?;
+    gltf.document.nodes().find_map(|n| {
+        let raw = n.extras().as_ref()?;
+        let value: serde_json::Value = serde_json::from_str(raw.get()).ok()?;
+        value.get(key)?.as_str().map(str::to_string)
+    })
+}
+
 /// Checks, before anything is read or allocated from it, that an accessor
 /// kindred reads has the type it expects and lies within its buffer view and
 /// the binary chunk: a count larger than the file could hold is refused here.

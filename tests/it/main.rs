@@ -6,6 +6,7 @@ mod corpus;
 mod daemon;
 mod genetics;
 mod hostile;
+mod init;
 mod kill;
 mod mesh;
 mod ownership;
