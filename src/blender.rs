@@ -4,6 +4,13 @@
 //! binary, so `kindred tree` works wherever kindred is installed: it is
 //! written to a temporary file and run with
 //! `blender --background --factory-startup --python-exit-code 1 --python SCRIPT -- ARGS`.
+//!
+//! Blender runs with a clean Python environment ([`clean_python_env`]): a
+//! Blender built against the system's Python (Debian's) takes its Python
+//! home from the first `python3.x` on `PATH` and honours `PYTHONPATH` and
+//! `PYTHONHOME`, so a user's pyenv, virtualenv or conda would hide the
+//! system's modules (numpy, which its glTF importer needs). When Blender
+//! fails, the last lines of the Python traceback it printed are shown.
 
 use std::path::{Path, PathBuf};
 use std::process::Command;
@@ -101,6 +108,7 @@ pub fn tree_with_portraits(options: &TreeOptions, portraits: &PortraitOptions) -
     let script = script_dir.join("kindred_tree.py");
     std::fs::write(&script, TREE_SCRIPT).map_err(|e| Error::io("write", &script, e))?;
     let mut command = Command::new(&blender);
+    clean_python_env(&mut command, &blender);
     command
         .args([
             "--background",
@@ -141,10 +149,20 @@ pub fn tree_with_portraits(options: &TreeOptions, portraits: &PortraitOptions) -
             .lines()
             .rev()
             .find(|l| l.contains("kindred_tree: error"))
+            // Python could not even start (a wrong Python home).
+            .or_else(|| stderr.lines().find(|l| l.starts_with("Fatal Python error")))
             .or_else(|| stderr.lines().rev().find(|l| !l.trim().is_empty()))
             .unwrap_or("no message");
+        let traceback = traceback_tail(&stderr, TRACEBACK_LINES)
+            .map(|lines| {
+                format!(
+                    "\n  Blender's Python traceback ended with:\n    {}",
+                    lines.join("\n    ")
+                )
+            })
+            .unwrap_or_default();
         return Err(Error::Tool(format!(
-            "Blender failed on {} ({}): {reason}",
+            "Blender failed on {} ({}): {reason}{traceback}",
             manifest.display(),
             output.status
         )));
@@ -159,6 +177,79 @@ pub fn tree_with_portraits(options: &TreeOptions, portraits: &PortraitOptions) -
         )));
     }
     Ok(blend)
+}
+
+/// Environment variables that point Python elsewhere than Blender's own
+/// (besides every `PYTHON*` variable, which are all removed).
+const PYTHON_ENV: [&str; 8] = [
+    "VIRTUAL_ENV",
+    "VIRTUAL_ENV_PROMPT",
+    "CONDA_PREFIX",
+    "CONDA_DEFAULT_ENV",
+    "CONDA_PYTHON_EXE",
+    "CONDA_SHLVL",
+    "PYENV_VERSION",
+    "__PYVENV_LAUNCHER__",
+];
+
+/// The system folders searched first for `python3.x`.
+const SYSTEM_BIN: [&str; 2] = ["/usr/bin", "/bin"];
+
+/// Starts Blender with a clean Python environment: no `PYTHON*`, virtualenv,
+/// conda or pyenv variables, and a `PATH` that looks in Blender's own folder
+/// and the system's (`/usr/bin`, `/bin`) before the user's, so that the
+/// `python3.x` a system-Python Blender takes its home from is the system's
+/// (a pyenv or virtualenv `python3.11` first on `PATH` makes Debian's
+/// Blender use that Python's library, without numpy). A Blender that
+/// bundles its Python does not look at either.
+pub fn clean_python_env(command: &mut Command, blender: &Path) {
+    for (name, _) in std::env::vars_os() {
+        let text = name.to_string_lossy();
+        if text.starts_with("PYTHON") || PYTHON_ENV.contains(&text.as_ref()) {
+            command.env_remove(&name);
+        }
+    }
+    let own = std::fs::canonicalize(blender)
+        .ok()
+        .and_then(|p| p.parent().map(Path::to_path_buf));
+    let user = std::env::var_os("PATH").unwrap_or_default();
+    let mut dirs: Vec<PathBuf> = own.into_iter().collect();
+    dirs.extend(SYSTEM_BIN.iter().map(PathBuf::from));
+    dirs.extend(std::env::split_paths(&user));
+    let mut seen = Vec::new();
+    dirs.retain(|d| {
+        let new = !seen.contains(d);
+        seen.push(d.clone());
+        new
+    });
+    if let Ok(path) = std::env::join_paths(dirs) {
+        command.env("PATH", path);
+    }
+}
+
+/// The most lines of a Python traceback shown when Blender fails.
+pub const TRACEBACK_LINES: usize = 8;
+
+/// The last `max` lines of the last Python traceback in Blender's stderr,
+/// ending with the exception (`ModuleNotFoundError: No module named
+/// 'numpy'`), or `None` when there is none.
+pub fn traceback_tail(stderr: &str, max: usize) -> Option<Vec<&str>> {
+    let lines: Vec<&str> = stderr.lines().collect();
+    let start = lines
+        .iter()
+        .rposition(|l| l.starts_with("Traceback (most recent call last):"))?;
+    // Frames are indented; the exception is the first line that is not.
+    let body = &lines[start + 1..];
+    let end = body
+        .iter()
+        .position(|l| !l.starts_with(' ') && !l.trim().is_empty())
+        .map_or(body.len(), |e| e + 1);
+    let block: Vec<&str> = body[..end]
+        .iter()
+        .copied()
+        .filter(|l| !l.trim().is_empty() && !l.trim().chars().all(|c| matches!(c, '^' | '~')))
+        .collect();
+    (!block.is_empty()).then(|| block[block.len().saturating_sub(max)..].to_vec())
 }
 
 /// `<folder>.<extension>` next to a folder (`out/case2` → `out/case2.blend`).
@@ -179,4 +270,24 @@ fn tempfile_dir(parent: Option<&Path>) -> Result<PathBuf> {
     ));
     std::fs::create_dir_all(&dir).map_err(|e| Error::io("create", &dir, e))?;
     Ok(dir)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_traceback_tail_ends_with_the_exception() {
+        let stderr = "Blender 3.4.1\nTraceback (most recent call last):\n  File \"a.py\", line 1, in <module>\n    import b\n           ^^^^\n  File \"b.py\", line 6, in <module>\n    import numpy as np\nModuleNotFoundError: No module named 'numpy'\nkindred_tree: error: x.glb: glTF import failed: Location: ops.py:113\n";
+        let tail = traceback_tail(stderr, 3).expect("a traceback");
+        assert_eq!(
+            tail,
+            [
+                "  File \"b.py\", line 6, in <module>",
+                "    import numpy as np",
+                "ModuleNotFoundError: No module named 'numpy'"
+            ]
+        );
+        assert_eq!(traceback_tail("no traceback here\n", 3), None);
+    }
 }

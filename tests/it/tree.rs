@@ -174,3 +174,131 @@ fn tree_refuses_a_couple_that_is_not_one() {
     assert_eq!(bad.status.code(), Some(2));
     assert!(String::from_utf8_lossy(&bad.stderr).contains("FATHER,MOTHER"));
 }
+
+// ------------------------------------------ a user's Python environment
+
+/// The small grid lineage's output in a temporary folder.
+fn grid_output() -> (tempfile::TempDir, PathBuf) {
+    let dir = tempfile::tempdir().expect("temp dir");
+    let out = dir.path().join("grid");
+    let run = kindred()
+        .args(["run", "tests/lineages/mesh/good.toml", "-q", "--out"])
+        .arg(&out)
+        .output()
+        .expect("run");
+    assert!(
+        run.status.success(),
+        "{}",
+        String::from_utf8_lossy(&run.stderr)
+    );
+    (dir, out)
+}
+
+/// A folder `site` holding a numpy that fails to import.
+fn broken_numpy(dir: &std::path::Path) -> PathBuf {
+    let site = dir.join("site");
+    std::fs::create_dir_all(site.join("numpy")).expect("mkdir");
+    std::fs::write(
+        site.join("numpy/__init__.py"),
+        "raise ImportError('this numpy is broken on purpose')\n",
+    )
+    .expect("write");
+    site
+}
+
+fn executable(path: &std::path::Path, text: &str) {
+    use std::os::unix::fs::PermissionsExt;
+    std::fs::write(path, text).expect("write script");
+    std::fs::set_permissions(path, std::fs::Permissions::from_mode(0o755)).expect("chmod");
+}
+
+/// What breaks Debian's Blender (a system-Python build) for a user with pyenv or a
+/// virtualenv: a `python3.11` of another installation first on PATH (Blender takes
+/// its Python home from it: here one whose library has no `encodings`, so Python
+/// cannot start), and PYTHONPATH / PYTHONHOME pointing elsewhere (here a numpy that
+/// fails to import, which the glTF importer needs). `kindred tree` starts Blender
+/// with a clean Python environment, so neither reaches it.
+#[test]
+fn tree_is_immune_to_the_users_python_environment() {
+    let (dir, out) = grid_output();
+    let fake = dir.path().join("pyenv");
+    std::fs::create_dir_all(fake.join("bin")).expect("mkdir");
+    std::fs::create_dir_all(fake.join("lib/python3.11")).expect("mkdir");
+    std::fs::write(
+        fake.join("lib/python3.11/os.py"),
+        "# not the real os module\n",
+    )
+    .expect("os.py");
+    for name in ["python3.11", "python3", "python"] {
+        executable(&fake.join("bin").join(name), "#!/bin/sh\nexit 1\n");
+    }
+    let path = format!(
+        "{}:{}",
+        fake.join("bin").display(),
+        std::env::var("PATH").unwrap_or_default()
+    );
+    let site = broken_numpy(dir.path());
+    for (what, env) in [
+        (
+            "a pyenv python3.11 first on PATH",
+            vec![("PATH", path.clone())],
+        ),
+        (
+            "PYTHONPATH with a broken numpy",
+            vec![("PYTHONPATH", site.display().to_string())],
+        ),
+        (
+            "PYTHONHOME of another Python",
+            vec![("PYTHONHOME", fake.display().to_string())],
+        ),
+    ] {
+        let blend = dir.path().join("grid.blend");
+        let _ = std::fs::remove_file(&blend);
+        let tree = kindred()
+            .arg("tree")
+            .arg(&out)
+            .envs(env)
+            .output()
+            .expect("tree");
+        assert!(
+            tree.status.success(),
+            "kindred tree with {what} failed: {}",
+            String::from_utf8_lossy(&tree.stderr)
+        );
+        assert!(blend.is_file(), "{what}: no .blend");
+    }
+}
+
+/// When Blender's Python fails, kindred shows the end of the traceback (the cause),
+/// not only the script's one-line summary (`glTF import failed: … ops.py:113`).
+#[test]
+fn a_blender_python_failure_shows_the_traceback_cause() {
+    let (dir, out) = grid_output();
+    let site = broken_numpy(dir.path());
+    // A Blender whose own start-up script breaks its numpy, after kindred cleaned the
+    // environment: the failure kindred must explain.
+    let wrapper = dir.path().join("blender-with-broken-numpy");
+    executable(
+        &wrapper,
+        &format!(
+            "#!/bin/sh\nPYTHONPATH='{}' exec blender \"$@\"\n",
+            site.display()
+        ),
+    );
+    let tree = kindred()
+        .arg("tree")
+        .arg(&out)
+        .arg("--blender")
+        .arg(&wrapper)
+        .output()
+        .expect("tree");
+    assert_eq!(tree.status.code(), Some(6));
+    let stderr = String::from_utf8_lossy(&tree.stderr);
+    assert!(stderr.contains("glTF import failed"), "{stderr}");
+    assert!(
+        stderr.contains("Blender's Python traceback ended with:")
+            && stderr.contains("import numpy as np")
+            && stderr.contains("ImportError: this numpy is broken on purpose"),
+        "{stderr}"
+    );
+}
