@@ -131,14 +131,17 @@ enum Command {
         /// notifications (network drives, WSL).
         #[arg(long, value_name = "MS", num_args = 0..=1, default_missing_value = "500")]
         poll: Option<u64>,
-        /// Run the Blender tree script after each successful build (saves OUT/L.blend).
+        /// Run the Blender tree script after each successful build that changed
+        /// something (saves OUT/L.blend).
         #[arg(long)]
         tree: bool,
         /// Debounce delay: a burst of events ends after this many quiet milliseconds.
         #[arg(long, value_name = "MS", default_value_t = 50)]
         debounce: u64,
-        /// How long a file still being written (a GLB shorter than its length
-        /// header) is waited for after its last modification before it is reported.
+        /// How long writing still in progress is waited for: a GLB shorter than its
+        /// length header (then reported), or an export (its `.kindred-export-*`
+        /// folder: builds wait for the whole export, until it ends or the drop
+        /// folder is quiet for MS).
         #[arg(long, value_name = "MS", default_value_t = 3000)]
         settle: u64,
         /// Worker threads per build (default: one per core).

@@ -36,6 +36,8 @@ struct Entry {
     retry_at: Option<Instant>,
     /// Builds attempted.
     builds: u64,
+    /// A digest of the manifest the tree step last succeeded on (`--tree`).
+    tree_of: Option<u64>,
 }
 
 pub(super) struct Daemon<'a> {
@@ -141,6 +143,7 @@ impl<'a> Daemon<'a> {
                 ok: None,
                 retry_at: None,
                 builds: 0,
+                tree_of: None,
             },
         );
         self.graph.set(path, BTreeSet::from([path.to_path_buf()]));
@@ -291,9 +294,37 @@ impl<'a> Daemon<'a> {
             None => log(&format!("{name}: error: {}", one_line(&message))),
         }
         status.write(&self.out, &name);
-        if report.is_some() && self.options.tree {
-            self.tree(&name);
+        let tree_of = entry.tree_of;
+        if let Some(report) = report.filter(|_| self.options.tree) {
+            let done = self.tree_if_changed(&name, &report, tree_of);
+            if let Some(entry) = self.entries.get_mut(file) {
+                entry.tree_of = done;
+            }
         }
+    }
+
+    /// Runs the tree step after a build, unless the build changed nothing
+    /// since the tree step last succeeded (no GLB rewritten, the same
+    /// manifest, the `.blend` still there): Blender takes seconds, and its
+    /// scene would be the same. Returns the manifest digest the tree now
+    /// shows, if it succeeded.
+    fn tree_if_changed(&self, name: &str, report: &BuildReport, last: Option<u64>) -> Option<u64> {
+        let manifest = std::fs::read(self.out.join(name).join(crate::output::MANIFEST))
+            .ok()
+            .map(|bytes| {
+                use std::hash::Hasher;
+                let mut h = crate::seed::StableHasher::default();
+                h.write(&bytes);
+                h.finish()
+            });
+        let blend = self.out.join(format!("{name}.blend"));
+        if report.written == 0 && manifest.is_some() && manifest == last && blend.is_file() {
+            log(&format!(
+                "{name}: tree unchanged (the build rewrote nothing), Blender not run"
+            ));
+            return last;
+        }
+        self.tree(name).then_some(manifest).flatten()
     }
 
     /// The lineage file other than `file` whose last build, a success,
@@ -362,7 +393,8 @@ impl<'a> Daemon<'a> {
             .write(&self.out, &entry.name);
     }
 
-    fn tree(&self, name: &str) {
+    /// Runs the tree step; true when it saved the `.blend`.
+    fn tree(&self, name: &str) -> bool {
         let options = crate::blender::TreeOptions {
             output: self.out.join(name),
             blend: Some(self.out.join(format!("{name}.blend"))),
@@ -371,11 +403,17 @@ impl<'a> Daemon<'a> {
             scratch: Some(self.out.clone()),
         };
         match crate::blender::tree(&options) {
-            Ok(blend) => log(&format!("{name}: tree saved in {}", blend.display())),
-            Err(e) => log(&format!(
-                "{name}: tree failed: {}",
-                one_line(&e.to_string())
-            )),
+            Ok(blend) => {
+                log(&format!("{name}: tree saved in {}", blend.display()));
+                true
+            }
+            Err(e) => {
+                log(&format!(
+                    "{name}: tree failed: {}",
+                    one_line(&e.to_string())
+                ));
+                false
+            }
         }
     }
 }

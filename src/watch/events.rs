@@ -15,6 +15,7 @@ use notify_debouncer_full::{
 
 use super::WatchOptions;
 use super::daemon::Daemon;
+use super::settle::Settle;
 use super::status::log;
 use crate::error::{Error, Result};
 
@@ -148,6 +149,7 @@ pub(super) fn run(
 ) -> Result<()> {
     daemon.start(shutdown);
     let mut armed = true;
+    let mut settle = Settle::default();
     while !shutdown.load(Ordering::SeqCst) {
         // A deleted drop folder takes its watch with it: watch it again
         // once it is back.
@@ -168,7 +170,14 @@ pub(super) fn run(
                 options.drop_dir.display()
             )));
         };
-        daemon.handle(event, shutdown);
+        // Changes wait for the end of an export in progress (settle.rs).
+        match event {
+            Event::Changed(touched) => settle.add(touched, Instant::now()),
+            other => daemon.handle(other, shutdown),
+        }
+        if let Some(touched) = settle.take(Instant::now(), options.settle) {
+            daemon.handle(Event::Changed(touched), shutdown);
+        }
         daemon.handle(Event::RetryDue, shutdown);
     }
     Ok(())

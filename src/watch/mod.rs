@@ -32,7 +32,8 @@
 //!   `file`, `state` (`ok` or `error`), `message`, `started`, `finished` (RFC
 //!   3339, UTC), `seconds`, `individuals`, `written`, `reused` (null on
 //!   error) and `build` (the daemon's count of attempts of that lineage).
-//!   `--tree` saves `OUT/L.blend`. Nothing is written outside `OUT`. Events
+//!   `--tree` saves `OUT/L.blend`, unless the build rewrote nothing and
+//!   the manifest is the one of the last tree (Blender is not run again). Nothing is written outside `OUT`. Events
 //!   under `OUT` (even when it sits inside the drop folder), editor temporary
 //!   files and kindred's scratch names are ignored.
 //! - **Files still being written.** Blender writes GLBs in place. A founder
@@ -40,6 +41,12 @@
 //!   yet) is re-checked every 100 ms and reported only if it is still
 //!   incomplete [`WatchOptions::settle`] (3 s) after the last modification of
 //!   the lineage's inputs.
+//! - **Whole exports.** While an export is in progress (the exporter's
+//!   `.kindred-export-*` folder in the drop folder, active within
+//!   [`WatchOptions::settle`]), changes are held and built once the export
+//!   ends (the folder removed, or `founders.json` written), so an export of
+//!   N founders is one build, never a mix of old and new founders
+//!   (`settle.rs`).
 //! - **Failures.** A bad input is logged on one line (`[watch] L: error:
 //!   ...`) and written to the status file; the last good output of `L`
 //!   stays as it was (builds are atomic) and the daemon keeps running. Only
@@ -54,7 +61,8 @@
 //! inputs; `--tree` runs Blender in the daemon's thread (builds wait for it).
 //!
 //! The module: `graph` (file → lineages that name it, pure), `files` (which
-//! event paths matter; what a lineage file names, read raw), `cache` (file
+//! event paths matter; what a lineage file names, read raw), `settle`
+//! (changes held while an export is in progress), `cache` (file
 //! stamps, the mesh cache), `status` (the log line and the status file),
 //! `daemon` (the state and the rebuild of one lineage) and `events` (the
 //! watcher and the loop over an enum of events); this file is the entry
@@ -65,6 +73,7 @@ mod daemon;
 mod events;
 mod files;
 mod graph;
+mod settle;
 mod status;
 
 use std::path::{Path, PathBuf};
@@ -102,7 +111,9 @@ pub struct WatchOptions {
     /// Debounce delay.
     pub debounce: Duration,
     /// How long a file that reads as incomplete is waited for after the last
-    /// modification of the lineage's inputs before it is reported.
+    /// modification of the lineage's inputs before it is reported; and how
+    /// long an export in progress may stay quiet before its changes are
+    /// built anyway (an exporter that crashed).
     pub settle: Duration,
     /// Worker threads per build (`None`: one per core).
     pub jobs: Option<usize>,

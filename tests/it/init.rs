@@ -92,7 +92,7 @@ fn the_makehuman_examples_give_a_lineage_that_checks_clean_and_runs() {
 // ------------------------------------------------------------ a creature
 
 /// A UV sphere (a blob creature) of `rings` x `segments`, material "hide".
-fn blob(rings: usize, segments: usize) -> MeshFile {
+pub fn blob(rings: usize, segments: usize) -> MeshFile {
     let mut positions = Vec::new();
     let mut uvs = Vec::new();
     for r in 0..=rings {
@@ -144,7 +144,7 @@ fn blob(rings: usize, segments: usize) -> MeshFile {
 
 /// The blob with a horn of `height` pointing out at `towards`, scaled by
 /// `size`, coloured `rgb` (linear).
-fn creature(base: &MeshFile, towards: Vec3, height: f32, size: f32, rgb: [f32; 3]) -> MeshFile {
+pub fn creature(base: &MeshFile, towards: Vec3, height: f32, size: f32, rgb: [f32; 3]) -> MeshFile {
     let mut m = base.clone();
     let tip = towards.normalize();
     for p in &mut m.positions {
@@ -162,7 +162,7 @@ fn creature(base: &MeshFile, towards: Vec3, height: f32, size: f32, rgb: [f32; 3
     m
 }
 
-fn write_glb(path: &Path, mesh: &MeshFile, extras: serde_json::Value) {
+pub fn write_glb(path: &Path, mesh: &MeshFile, extras: serde_json::Value) {
     let mut normals = Vec::new();
     let welds = kindred::mesh::normals::Welds::new([mesh.positions.as_slice()]);
     kindred::mesh::normals::recompute(&mesh.topology, &mesh.positions, &welds, &mut normals);

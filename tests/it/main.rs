@@ -16,3 +16,4 @@ mod support;
 mod surface;
 mod tree;
 mod watch;
+mod watch_export;
