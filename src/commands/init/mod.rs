@@ -133,11 +133,13 @@ pub fn init(options: &InitOptions, out: &mut dyn Write) -> Result<()> {
         crate::output::write_atomic(path, bytes.as_bytes())?;
     }
     let mut report = format!(
-        "wrote {} ({} founders from {}, {} couples), {} ({} shape genes), {}\n",
+        "wrote {} ({} founder{} from {}, {} couple{}), {} ({} shape genes), {}\n",
         files.lineage.display(),
         plan.founders.len(),
+        if plan.founders.len() == 1 { "" } else { "s" },
         source.describe(),
         plan.couples.len(),
+        if plan.couples.len() == 1 { "" } else { "s" },
         files.genome.display(),
         plan.zones.len() + 1,
         files.zones.display(),

@@ -53,7 +53,7 @@ pub fn lineage(plan: &Plan) -> String {
          #   3. the colour alleles of each founder (below);\n\
          #   4. the genes: {genome} (the genome) and {zones} (where each shape\n\
          #      gene acts on the mesh). Rename `shape_1`... to what they are (`nose`...) in both.\n\
-         # Everything is explained in the README (`kindred init`, `Writing a lineage`)."
+         # kindred's README explains it all: \"Starting a lineage\", \"Writing a lineage\"."
     );
     let _ = writeln!(
         t,
