@@ -272,7 +272,13 @@ fn founders_of_one_shape_get_only_the_rest_gene() {
     let drop = tmp.path().join("drop");
     std::fs::create_dir(&drop).expect("mkdir");
     let base = blob(8, 12);
-    for (name, size) in [("a_male", 1.0), ("b_female", 1.2)] {
+    // Two of each sex, of one shape but for their size.
+    for (name, size) in [
+        ("a_male", 1.0),
+        ("b_male", 1.3),
+        ("c_female", 1.2),
+        ("d_female", 0.8),
+    ] {
         let m = creature(&base, Vec3::Y, 0.0, size, [0.5, 0.5, 0.5]);
         write_glb(
             &drop.join(format!("{name}.glb")),
@@ -282,7 +288,7 @@ fn founders_of_one_shape_get_only_the_rest_gene() {
     }
     let stdout = init_ok(&[s(&drop)]);
     assert!(
-        stdout.contains("note: the founders have one shape"),
+        stdout.contains("note: the founders of each sex have one shape"),
         "{stdout}"
     );
     let zones = std::fs::read_to_string(drop.join("lineage.zones.toml")).expect("zones");

@@ -133,7 +133,7 @@ pub fn init(options: &InitOptions, out: &mut dyn Write) -> Result<()> {
         crate::output::write_atomic(path, bytes.as_bytes())?;
     }
     let mut report = format!(
-        "wrote {} ({} founder{} from {}, {} couple{}), {} ({} shape genes), {}\n",
+        "wrote {} ({} founder{} from {}, {} couple{}), {} ({} shape gene{}), {}\n",
         files.lineage.display(),
         plan.founders.len(),
         if plan.founders.len() == 1 { "" } else { "s" },
@@ -142,6 +142,7 @@ pub fn init(options: &InitOptions, out: &mut dyn Write) -> Result<()> {
         if plan.couples.len() == 1 { "" } else { "s" },
         files.genome.display(),
         plan.zones.len() + 1,
+        if plan.zones.is_empty() { "" } else { "s" },
         files.zones.display(),
     );
     for note in &plan.notes {

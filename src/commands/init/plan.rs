@@ -197,15 +197,21 @@ pub fn plan(
         ));
     }
     let traits = colour_traits(meshes, &mut founders);
-    let distinct: Vec<&[glam::Vec3]> = meshes
+    // Each distinct mesh with the sex of the first founder named with it.
+    let distinct: Vec<(&[glam::Vec3], Sex)> = meshes
         .files
         .iter()
-        .map(|(_, m)| m.positions.as_slice())
+        .enumerate()
+        .map(|(k, (_, m))| {
+            let first = meshes.of_founder.iter().position(|&j| j == k);
+            let sex = first.map_or(Sex::Female, |f| founders[f].sex);
+            (m.positions.as_slice(), sex)
+        })
         .collect();
     let (placed, diagonal) = zones::place(&distinct);
     if placed.is_empty() {
         notes.push(format!(
-            "the founders have one shape (up to where they stand and their size): only the `{REST_GENE}` gene, which takes the whole founder"
+            "the founders of each sex have one shape (up to where they stand and their size): only the `{REST_GENE}` gene, which takes the whole founder"
         ));
     }
     let (couples, unpaired) = couples(&founders, &ids);

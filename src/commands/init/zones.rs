@@ -1,11 +1,14 @@
 //! Where a starter lineage's shape genes go: one landmark zone per place
 //! where the founders differ most.
 //!
-//! Each founder is first brought onto the founders' mean by the similarity
-//! that fits it best over the whole mesh ([`frames::fit`]), so that where a
-//! founder stands, how tall it is and how it is turned (the `rest` gene's
-//! business) do not count as a difference. What is left at each vertex is
-//! the founders' spread (root mean square distance to the mean). Its
+//! Each founder is first brought onto the mean of the founders of its sex
+//! by the similarity that fits it best over the whole mesh
+//! ([`frames::fit`]), so that where a founder stands, how tall it is and
+//! how it is turned (the `rest` gene's business) do not count as a
+//! difference, and neither does what tells the sexes apart (the sex
+//! averages' business: a zone there would give a daughter her father's
+//! chest). What is left at each vertex is the founders' spread (root mean
+//! square distance to their sex's mean). Its
 //! average over a ball of the zone radius is the *score* of a zone centred
 //! there; zones are picked greedily at the highest score, each one shutting
 //! out the vertices near it, until the score falls below
@@ -13,6 +16,7 @@
 
 use glam::Vec3;
 
+use crate::genetics::Sex;
 use crate::mesh::diagnostics::MIN_SPHERE_VERTICES;
 use crate::mesh::frames;
 use crate::mesh::regions::bounding_diagonal;
@@ -43,23 +47,40 @@ pub struct Placed {
     pub spread: f32,
 }
 
-/// The zones of founders sharing one topology (`meshes`: each distinct
-/// founder mesh's positions once, at least one), best first.
-pub fn place(meshes: &[&[Vec3]]) -> (Vec<Placed>, f32) {
-    let n = meshes.first().map_or(0, |m| m.len());
-    let mean: Vec<Vec3> = (0..n)
+/// The mean of `meshes` (at least one, all of `n` vertices).
+fn mean_of(meshes: &[&[Vec3]], n: usize) -> Vec<Vec3> {
+    (0..n)
         .map(|v| meshes.iter().map(|m| m[v]).sum::<Vec3>() / meshes.len() as f32)
-        .collect();
+        .collect()
+}
+
+/// The zones of founders sharing one topology (`meshes`: each distinct
+/// founder mesh's positions once, at least one, with its founder's sex),
+/// best first.
+pub fn place(meshes: &[(&[Vec3], Sex)]) -> (Vec<Placed>, f32) {
+    let n = meshes.first().map_or(0, |m| m.0.len());
+    let all: Vec<&[Vec3]> = meshes.iter().map(|m| m.0).collect();
+    if n == 0 {
+        return (Vec::new(), 0.0);
+    }
+    let mean = mean_of(&all, n);
     let diagonal = bounding_diagonal(&mean);
-    if n == 0 || diagonal <= 0.0 {
+    if diagonal <= 0.0 {
         return (Vec::new(), 0.0);
     }
     let everywhere: Vec<(u32, f32)> = (0..n as u32).map(|v| (v, 1.0)).collect();
     let mut spread2 = vec![0f32; n];
-    for m in meshes {
-        let frame = frames::fit(&mean, m, &everywhere);
-        for (v, s) in spread2.iter_mut().enumerate() {
-            *s += frame.unapply(m[v]).distance_squared(mean[v]);
+    for sex in [Sex::Female, Sex::Male] {
+        let of_sex: Vec<&[Vec3]> = meshes.iter().filter(|m| m.1 == sex).map(|m| m.0).collect();
+        if of_sex.is_empty() {
+            continue;
+        }
+        let reference = mean_of(&of_sex, n);
+        for m in of_sex {
+            let frame = frames::fit(&reference, m, &everywhere);
+            for (v, s) in spread2.iter_mut().enumerate() {
+                *s += frame.unapply(m[v]).distance_squared(reference[v]);
+            }
         }
     }
     let spread: Vec<f32> = spread2
@@ -209,7 +230,7 @@ mod tests {
                 p.z += 0.2 * (0.15 - d) / 0.15;
             }
         }
-        let (zones, diagonal) = place(&[&base, &bumped]);
+        let (zones, diagonal) = place(&[(&base, Sex::Male), (&bumped, Sex::Male)]);
         assert!((diagonal - 2.01f32.sqrt()).abs() < 1e-4, "{diagonal}");
         assert!(!zones.is_empty());
         assert!(
@@ -232,7 +253,22 @@ mod tests {
             .iter()
             .map(|p| *p * 1.3 + Vec3::new(2.0, -1.0, 0.5))
             .collect();
-        let (zones, _) = place(&[&base, &moved]);
+        let (zones, _) = place(&[(&base, Sex::Female), (&moved, Sex::Female)]);
+        assert!(zones.is_empty(), "{zones:?}");
+    }
+
+    #[test]
+    fn what_tells_the_sexes_apart_gets_no_zone() {
+        let base = square();
+        let mut female = base.clone();
+        female[21 * 10 + 10].z += 0.3;
+        // Two men, two women: the women differ from the men, not among themselves.
+        let (zones, _) = place(&[
+            (&base, Sex::Male),
+            (&base, Sex::Male),
+            (&female, Sex::Female),
+            (&female, Sex::Female),
+        ]);
         assert!(zones.is_empty(), "{zones:?}");
     }
 
@@ -243,7 +279,7 @@ mod tests {
             .collect();
         let mut other = coarse.clone();
         other[5].z = 1.0;
-        let (zones, _) = place(&[&coarse, &other]);
+        let (zones, _) = place(&[(&coarse, Sex::Male), (&other, Sex::Male)]);
         let z = &zones[0];
         let inside = coarse
             .iter()
