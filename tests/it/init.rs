@@ -235,9 +235,28 @@ fn a_creature_exported_with_founders_json_checks_clean_and_runs() {
     golden_files("creatures", tmp.path(), "herd");
     let text = std::fs::read_to_string(&lineage).expect("lineage");
     assert!(text.contains("mesh = \"creatures/Gronk.glb\""), "{text}");
-    // The first zone sits on a horn, where the founders differ most.
-    let zones = std::fs::read_to_string(tmp.path().join("herd.zones.toml")).expect("zones");
-    assert!(zones.contains("[region.shape_1]"), "{zones}");
+    // The first three zones sit on the three horns, where the founders of a
+    // sex differ most (the men's horns point along X and Y, the women's Z).
+    let zones: toml::Table = std::fs::read_to_string(tmp.path().join("herd.zones.toml"))
+        .expect("zones")
+        .parse()
+        .expect("TOML");
+    let sphere = blob(16, 24);
+    let mut directions: Vec<Vec3> = (1..=3)
+        .map(|k| {
+            let v = zones["region"][&format!("shape_{k}")]["landmarks"][0]["vertex"]
+                .as_integer()
+                .expect("vertex");
+            sphere.positions[v as usize]
+        })
+        .collect();
+    for horn in [Vec3::X, Vec3::Y, Vec3::Z] {
+        let i = directions
+            .iter()
+            .position(|d| d.distance(horn) < 0.15)
+            .unwrap_or_else(|| panic!("no zone on the {horn} horn: {directions:?}"));
+        directions.remove(i);
+    }
     assert_eq!(check_and_run(&lineage, &tmp.path().join("out")), 4 + 4);
 }
 

@@ -24,6 +24,11 @@ fn hex(c: [u8; 3]) -> String {
     format!("\"#{:02x}{:02x}{:02x}\"", c[0], c[1], c[2])
 }
 
+/// `x` rounded to 3 decimals, with no `-0.000`.
+fn mm(x: f32) -> f32 {
+    (x * 1000.0).round() / 1000.0 + 0.0
+}
+
 /// Shape gene `k` (0-based) of the zones.
 pub fn shape_gene(k: usize) -> String {
     format!("shape_{}", k + 1)
@@ -283,9 +288,9 @@ pub fn zones(plan: &Plan) -> String {
             t,
             "\n# Around ({:.3}, {:.3}, {:.3}) on the founders' mean; they differ there by {:.4} on average.\n\
              [region.{}]\nlandmarks = [{{ name = \"most_different_{}\", vertex = {} }}]\nradius = {:.4}",
-            z.at.x,
-            z.at.y,
-            z.at.z,
+            mm(z.at.x),
+            mm(z.at.y),
+            mm(z.at.z),
             z.spread,
             shape_gene(k),
             k + 1,
