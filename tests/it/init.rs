@@ -350,6 +350,20 @@ fn bad_drop_folders_are_refused_with_the_file_and_the_cause() {
     let run = kindred(&["init", s(&drop), "--out", s(&drop.join("lineage.txt"))]);
     assert_eq!(run.code, 2, "{}", run.stderr);
     assert!(run.stderr.contains("NAME.toml"), "{}", run.stderr);
+    // founders.json naming a GLB that is not there.
+    std::fs::write(
+        drop.join("founders.json"),
+        r#"{"founders": [{"name": "a", "mesh": "a.glb", "sex": "male"}, {"name": "gone", "mesh": "gone.glb", "sex": null}]}"#,
+    )
+    .expect("write");
+    let run = kindred(&["init", s(&drop)]);
+    assert_eq!(run.code, 4, "{}", run.stderr);
+    assert!(
+        run.stderr
+            .contains("gone.glb does not exist, but founders.json lists it"),
+        "{}",
+        run.stderr
+    );
     // founders.json that is not the exporter's.
     std::fs::write(drop.join("founders.json"), "[1, 2]").expect("write");
     let run = kindred(&["init", s(&drop)]);

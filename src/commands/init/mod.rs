@@ -119,7 +119,7 @@ pub fn init(options: &InitOptions, out: &mut dyn Write) -> Result<()> {
         }
     }
     let (mut found, source) = discover(&drop)?;
-    let meshes = read_meshes(&mut found)?;
+    let meshes = read_meshes(&mut found, source)?;
     let plan = plan::plan(&drop, &files, &found, &meshes, source)?;
     let written = [
         (&files.lineage, text::lineage(&plan)),
@@ -289,7 +289,7 @@ fn find_glbs(dir: &Path, depth: usize, out: &mut Vec<PathBuf>) {
 /// the sex from a GLB's `kindred_sex` property where none is known, and
 /// checks that they share one topology. Returns the distinct meshes, in
 /// order of first naming, and per founder its mesh.
-fn read_meshes(found: &mut [Found]) -> Result<plan::Meshes> {
+fn read_meshes(found: &mut [Found], source: Source) -> Result<plan::Meshes> {
     let mut problems = Vec::new();
     let mut files: Vec<(PathBuf, MeshFile)> = Vec::new();
     let mut of_founder = Vec::new();
@@ -299,7 +299,14 @@ fn read_meshes(found: &mut [Found]) -> Result<plan::Meshes> {
             continue;
         }
         let read = crate::input::read_limited(&f.mesh, glb::MAX_GLB_BYTES)
-            .map_err(|e| format!("{} {}", f.mesh.display(), e.message()))
+            .map_err(|e| match (source, e) {
+                (Source::Json, crate::input::ReadError::NotFound) => format!(
+                    "{} does not exist, but founders.json lists it (founder \"{}\"); export the founders again, or remove the entry",
+                    f.mesh.display(),
+                    f.name
+                ),
+                (_, e) => format!("{} {}", f.mesh.display(), e.message()),
+            })
             .and_then(|bytes| {
                 let mesh = glb::read(&bytes)
                     .map_err(|e| format!("{}: {}", f.mesh.display(), e.message()))?;
