@@ -5,7 +5,7 @@
 //! with its file, line and column. The schema is in [`schema`].
 //!
 //! The checks are grouped by the kind of mistake they catch, each a file
-//! adding methods to [`Validator`]: `source.rs` (reading and parsing),
+//! adding methods to `Validator`: `source.rs` (reading and parsing),
 //! `confine.rs` (paths that leave the lineage's folder), `genes.rs` (the
 //! genome and names of genes and traits), `founders.rs` (founders and their
 //! alleles), `pedigree.rs` (ids and couples), `mesh.rs` (mesh settings and
