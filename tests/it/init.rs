@@ -273,7 +273,9 @@ fn glbs_alone_give_sexes_from_their_properties_and_overwriting_needs_force() {
         text.contains("id = \"Gronk\"\nsex = \"male\"  # from the GLB's kindred_sex property"),
         "{text}"
     );
-    check_and_run(&lineage, &tmp.path().join("out"));
+    // Built inside the drop folder: a later init must not take the
+    // individuals for founders (kindred's output folders are skipped).
+    check_and_run(&lineage, &drop.join("out/lineage"));
 
     // A second init refuses, changes nothing, and says how to proceed.
     std::fs::write(&lineage, "# mine\n").expect("edit");
