@@ -6,5 +6,7 @@ mod builder;
 mod read;
 mod write;
 
-pub use read::{GlbError, MAX_GLB_BYTES, MAX_PRIMITIVES, MAX_VERTICES, read, read_file};
+pub use read::{
+    GlbError, MAX_GLB_BYTES, MAX_PRIMITIVES, MAX_VERTICES, node_extra, read, read_file,
+};
 pub use write::{GlbContent, write};
