@@ -31,9 +31,14 @@ import json
 import os
 import re
 import shutil
-import struct
 import sys
 import tempfile
+
+try:  # inside the kindred add-on package
+    from . import kindred_common as kc
+except ImportError:  # run as a script: kindred_common.py sits beside this file
+    sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+    import kindred_common as kc
 
 PROG = "export_founders"
 SEXES = ("female", "male")
@@ -53,12 +58,7 @@ def warn(msg):
 
 
 def script_args(argv=None):
-    argv = list(sys.argv if argv is None else argv)
-    if "--" in argv:
-        return argv[argv.index("--") + 1:]
-    if argv and os.path.abspath(argv[0]) == os.path.abspath(__file__):
-        return argv[1:]
-    return []
+    return kc.script_args(argv, __file__)
 
 
 def parse_args(args):
@@ -172,30 +172,17 @@ def flat_faces(arr):
 
 def glb_signature(path):
     """Per primitive: (vertex count, sha1 of the index data) of a GLB."""
-    with open(path, "rb") as f:
-        data = f.read()
-    magic, _v, length = struct.unpack_from("<4sII", data, 0)
-    if magic != b"glTF" or length != len(data):
-        raise ExportError("%s: the exporter wrote a broken GLB" % path)
-    off, doc, binc = 12, None, b""
-    while off < length:
-        clen, ctype = struct.unpack_from("<II", data, off)
-        if ctype == 0x4E4F534A:
-            doc = json.loads(data[off + 8:off + 8 + clen].decode("utf-8"))
-        elif ctype == 0x004E4942:
-            binc = data[off + 8:off + 8 + clen]
-        off += 8 + clen
+    try:
+        doc, binc = kc.read_glb(path)
+    except kc.GlbError as e:
+        raise ExportError("the exporter wrote a broken GLB: %s" % e)
     sig = []
     for mesh in doc.get("meshes", []):
         for prim in mesh["primitives"]:
             n = doc["accessors"][prim["attributes"]["POSITION"]]["count"]
             h = None
             if "indices" in prim:
-                acc = doc["accessors"][prim["indices"]]
-                bv = doc["bufferViews"][acc["bufferView"]]
-                size = {5121: 1, 5123: 2, 5125: 4}[acc["componentType"]]
-                start = bv.get("byteOffset", 0) + acc.get("byteOffset", 0)
-                h = hashlib.sha1(binc[start:start + size * acc["count"]]).hexdigest()
+                h = hashlib.sha1(kc.accessor_bytes(doc, binc, prim["indices"])).hexdigest()
             sig.append((n, h))
     return sig, doc
 
@@ -203,39 +190,9 @@ def glb_signature(path):
 # --------------------------------------------------------------------------
 
 
-def export_props(bpy):
-    return set(bpy.ops.export_scene.gltf.get_rna_type().properties.keys())
-
-
 def export_kwargs(bpy, path, normals):
-    props = export_props(bpy)
-    wanted = {
-        "filepath": path,
-        "export_format": "GLB",
-        "use_selection": True,
-        "export_apply": False,
-        "export_yup": True,
-        "export_draco_mesh_compression_enable": False,
-        "export_morph": False,
-        "export_animations": False,
-        "export_skins": False,
-        "export_colors": False,                 # 3.4
-        "export_vertex_color": "NONE",          # 4.2+
-        "export_all_vertex_colors": False,
-        "export_active_vertex_color_when_no_material": False,
-        "export_attributes": False,
-        "export_normals": normals,
-        "export_tangents": False,
-        "export_texcoords": True,
-        "export_materials": "EXPORT",
-        "export_extras": True,
-        "export_cameras": False,
-        "export_lights": False,
-        "export_use_gltfpack": False,
-        "export_shared_accessors": False,
-        "export_gpu_instances": False,
-    }
-    return {k: v for k, v in wanted.items() if k in props}
+    op = bpy.ops.export_scene.gltf
+    return kc.filter_op_kwargs(op, kc.gltf_export_options(path, normals, apply_modifiers=False, extras=True))
 
 
 def pick_objects(bpy, ns):
@@ -299,9 +256,9 @@ def founders_to_export(bpy, ns, objs):
     return out
 
 
-def make_temp(bpy, name, obj, key, keep_transform):
-    """A temporary object named `name` holding the mesh to export."""
-    from mathutils import Matrix
+def founder_coords(obj, key):
+    """Local vertex coordinates of a founder: the object's vertices, or its
+    shape key applied on the basis (relative keys)."""
     src = obj.data
     nv = len(src.vertices)
     co = [0.0] * (3 * nv)
@@ -316,7 +273,62 @@ def make_temp(bpy, name, obj, key, keep_transform):
             co = [b + (c - r) for b, c, r in zip(basis, co, ref)]
     else:
         src.vertices.foreach_get("co", co)
-    me = src.copy()
+    return co
+
+
+def reference_coords(obj, key, first):
+    """The coordinates every founder's faces are split on: the basis for shape
+    keys, else the first founder's vertices (when the vertex count matches)."""
+    if key is not None:
+        nv = len(obj.data.vertices)
+        co = [0.0] * (3 * nv)
+        obj.data.shape_keys.reference_key.data.foreach_get("co", co)
+        return co
+    if first is not None and len(first) == 3 * len(obj.data.vertices):
+        return first
+    return None
+
+
+def non_triangles(me):
+    totals = [0] * len(me.polygons)
+    me.polygons.foreach_get("loop_total", totals)
+    return sum(1 for t in totals if t > 3)
+
+
+def triangulate_like(me, ref_co):
+    """Split every quad and n-gon of `me` into triangles with diagonals that
+    depend on the topology and `ref_co` only, never on `me`'s own shape.
+
+    Blender's glTF exporter splits a quad along the diagonal that suits its
+    shape, so founders of one quad topology would get different index buffers.
+    Here the faces are split while the mesh holds the reference coordinates
+    (quads on their first-third vertex diagonal, n-gons by the beauty rule on
+    the reference shape); bmesh keeps the vertices, their order and the UVs,
+    so every founder triangulated this way gets the same triangles."""
+    import bmesh
+    own = [0.0] * (3 * len(me.vertices))
+    me.vertices.foreach_get("co", own)
+    if ref_co is not None:
+        me.vertices.foreach_set("co", ref_co)
+    bm = bmesh.new()
+    try:
+        bm.from_mesh(me)
+        faces = [f for f in bm.faces if len(f.verts) > 3]
+        bmesh.ops.triangulate(bm, faces=faces, quad_method="FIXED", ngon_method="BEAUTY")
+        bm.to_mesh(me)
+    finally:
+        bm.free()
+    me.vertices.foreach_set("co", own)
+    me.update()
+
+
+def make_temp(bpy, name, obj, key, keep_transform, ref_co):
+    """A temporary object named `name` holding the mesh to export: a copy of
+    the source mesh with the founder's coordinates, triangulated like every
+    other founder (triangulate_like) when it has quads or n-gons."""
+    from mathutils import Matrix
+    co = founder_coords(obj, key)
+    me = obj.data.copy()
     me.name = "__kindred_export__" + name
     clash = bpy.data.objects.get(name)
     renamed = None
@@ -328,6 +340,8 @@ def make_temp(bpy, name, obj, key, keep_transform):
     if me.shape_keys is not None:
         tmp.shape_key_clear()
     me.vertices.foreach_set("co", co)
+    if non_triangles(me):
+        triangulate_like(me, ref_co)
     if keep_transform:
         tmp.matrix_world = obj.matrix_world.copy()
     else:
@@ -338,6 +352,17 @@ def make_temp(bpy, name, obj, key, keep_transform):
                 me.flip_normals()
     me.update()
     return tmp, renamed
+
+
+def remove_temp(bpy, tmp, renamed):
+    me = tmp.data
+    bpy.data.objects.remove(tmp)
+    bpy.data.meshes.remove(me)
+    if renamed:
+        renamed[0].name = renamed[1]
+    # Without this, iterating view_layer.objects for the next founder read
+    # freed memory: bpy 5.0.1 segfaulted (exit 139) in 8 of 20 runs.
+    bpy.context.view_layer.update()
 
 
 def export_one(bpy, tmp, path, normals):
@@ -392,18 +417,32 @@ def toml_snippet(entries):
     return "\n".join(lines)
 
 
+def open_blend(bpy, path):
+    blend = os.path.abspath(path)
+    if not os.path.isfile(blend):
+        raise ExportError("%s: .blend file not found" % blend)
+    try:
+        bpy.ops.wm.open_mainfile(filepath=blend)
+    except Exception as e:
+        raise ExportError("%s: cannot open: %s" % (blend, str(e).strip()))
+
+
 def main():
     ns = parse_args(script_args())
     import bpy
 
     if ns.blend:
-        blend = os.path.abspath(ns.blend)
-        if not os.path.isfile(blend):
-            raise ExportError("%s: .blend file not found" % blend)
-        try:
-            bpy.ops.wm.open_mainfile(filepath=blend)
-        except Exception as e:
-            raise ExportError("%s: cannot open: %s" % (blend, str(e).strip()))
+        open_blend(bpy, ns.blend)
+    code, _entries = export(bpy, ns)
+    return code
+
+
+def export(bpy, ns):
+    """Export the founders `ns` names (parse_args' namespace) into ns.out.
+    Returns (exit code, founders.json entries written); raises ExportError
+    (nothing written) or SystemExit(2) (--strict with warnings). The add-on
+    calls this too."""
+    del _warnings[:]
     out_dir = os.path.abspath(ns.out)
     objs = pick_objects(bpy, ns)
     founders = founders_to_export(bpy, ns, objs)
@@ -420,7 +459,6 @@ def main():
 
     # Topology and shading checks before writing anything.
     arrays = {}
-    topo_warnings = 0
     first = None
     for name, obj, key, sex in founders:
         if obj.name not in arrays:
@@ -433,7 +471,6 @@ def main():
             if d:
                 warn("object %r has a different topology from %r: %s; kindred needs one shared topology"
                      % (obj.name, first[0], d))
-                topo_warnings += 1
     any_flat = False
     for oname, a in arrays.items():
         nflat = flat_faces(a)
@@ -453,51 +490,67 @@ def main():
         mods = [m.name for m in bpy.data.objects[oname].modifiers]
         if mods:
             warn("object %r has modifiers (%s): they are NOT applied on export" % (oname, ", ".join(mods)))
+        nq = non_triangles(me)
+        if nq:
+            print("%s: object %r has %d quad/n-gon face(s): each founder is triangulated on its export copy "
+                  "with the same diagonals" % (PROG, oname, nq))
     if ns.strict and _warnings:
         raise SystemExit(2)
     normals = not ns.no_normals and not any_flat
 
-    # Export each founder through a temporary object, into a temp folder, then
-    # move the finished GLB into the drop folder (a watcher never sees half a file).
+    # Export each founder through a temporary object into a temporary folder;
+    # check that the GLBs correspond; only then move them into the drop folder
+    # (a watcher never sees half a file, nor a set that cannot be bred).
     os.makedirs(out_dir, exist_ok=True)
     tmpdir = tempfile.mkdtemp(prefix=".kindred-export-", dir=out_dir)
     entries = []
     sigs = []
+    first_co = None
     try:
+        parts = []
         for name, obj, key, sex in founders:
             fn = safe_name(name)
-            tmp, renamed = make_temp(bpy, name, obj, key, ns.keep_transform)
+            ref = reference_coords(obj, key, first_co)
+            if first_co is None and key is None:
+                first_co = founder_coords(obj, None)
+            tmp, renamed = make_temp(bpy, name, obj, key, ns.keep_transform, ref)
             if sex:
                 tmp["kindred_sex"] = sex
             try:
                 part = os.path.join(tmpdir, fn + ".glb")
                 export_one(bpy, tmp, part, normals)
             finally:
-                me = tmp.data
-                bpy.data.objects.remove(tmp)
-                bpy.data.meshes.remove(me)
-                if renamed:
-                    renamed[0].name = renamed[1]
+                remove_temp(bpy, tmp, renamed)
             sig, _doc = glb_signature(part)
+            sigs.append((name, sig))
+            parts.append((name, fn, part, sex, sig))
+
+        # What the exporter actually wrote must correspond too.
+        n0, s0 = sigs[0]
+        for n, s in sigs[1:]:
+            if s == s0:
+                continue
+            counts, counts0 = [c for c, _ in s], [c for c, _ in s0]
+            if counts != counts0:
+                what = "glTF vertex counts per primitive %s vs %s" % (counts, counts0)
+            else:
+                what = ("same vertex counts but different index buffers: the exporter split faces "
+                        "differently for the two shapes")
+            src_n = [f[1] for f in founders if f[0] == n][0]
+            if topology_diff(first[1], arrays[src_n.name]):  # already warned: differing meshes
+                warn("exported %s.glb does not correspond to %s.glb: %s" % (safe_name(n), safe_name(n0), what))
+                continue
+            raise ExportError("exported %s.glb does not correspond to %s.glb although their meshes share one "
+                              "topology: %s; nothing was written" % (safe_name(n), safe_name(n0), what))
+
+        for name, fn, part, sex, sig in parts:
             final = os.path.join(out_dir, fn + ".glb")
             os.replace(part, final)
-            sigs.append((name, sig))
             entries.append({"name": name, "mesh": fn + ".glb", "sex": sex})
             print("%s: wrote %s (%d glTF vertices in %d primitive(s)%s)"
                   % (PROG, final, sum(n for n, _ in sig), len(sig), ", normals" if normals else ""))
     finally:
         shutil.rmtree(tmpdir, ignore_errors=True)
-
-    # What the exporter actually wrote must correspond too.
-    if sigs:
-        n0, s0 = sigs[0]
-        for n, s in sigs[1:]:
-            if s != s0:
-                if [c for c, _ in s] != [c for c, _ in s0]:
-                    what = "glTF vertex counts per primitive %s vs %s" % ([c for c, _ in s], [c for c, _ in s0])
-                else:
-                    what = "same vertex counts but different index buffers (vertex order differs)"
-                warn("exported %s.glb does not correspond to %s.glb: %s" % (safe_name(n), safe_name(n0), what))
 
     path = write_founders_json(out_dir, entries)
     print("%s: wrote %s" % (PROG, path))
@@ -505,8 +558,8 @@ def main():
     if _warnings:
         sys.stderr.write("%s: %d warning(s)\n" % (PROG, len(_warnings)))
         if ns.strict:
-            return 2
-    return 0
+            return 2, entries
+    return 0, entries
 
 
 def run():

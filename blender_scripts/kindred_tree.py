@@ -24,8 +24,13 @@ import argparse
 import json
 import math
 import os
-import struct
 import sys
+
+try:  # inside the kindred add-on package
+    from . import kindred_common as kc
+except ImportError:  # run as a script (or from `kindred tree`): kindred_common.py sits beside this file
+    sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+    import kindred_common as kc
 
 PROG = "kindred_tree"
 FORMAT = "kindred.manifest"
@@ -42,12 +47,7 @@ class KindredError(Exception):
 
 def script_args(argv=None):
     """Arguments after "--" (Blender), else sys.argv[1:] (python SCRIPT ARGS)."""
-    argv = list(sys.argv if argv is None else argv)
-    if "--" in argv:
-        return argv[argv.index("--") + 1:]
-    if argv and os.path.abspath(argv[0]) == os.path.abspath(__file__):
-        return argv[1:]
-    return []  # inside Blender without "--": every argument is Blender's own
+    return kc.script_args(argv, __file__)
 
 
 def parse_args(args):
@@ -203,40 +203,17 @@ def validate_manifest(path, m):
 
 def check_glb(path, iid, manifest_path):
     """Fail early, naming the file, on a missing, truncated or non-GLB file."""
-    where = "(mesh of individual %r in %s)" % (iid, manifest_path)
-    if not os.path.isfile(path):
-        raise KindredError("%s: GLB file not found %s" % (path, where))
     try:
-        with open(path, "rb") as f:
-            head = f.read(12)
-        size = os.path.getsize(path)
-    except OSError as e:
-        raise KindredError("%s: cannot read GLB %s: %s" % (path, where, e.strerror or e))
-    if len(head) < 12 or head[:4] != b"glTF":
-        raise KindredError("%s: not a GLB file (no glTF binary header) %s" % (path, where))
-    _magic, version, length = struct.unpack("<4sII", head)
-    if version != 2:
-        raise KindredError("%s: unsupported glTF version %d %s" % (path, version, where))
-    if length != size:
-        raise KindredError("%s: truncated or damaged GLB (header says %d bytes, file has %d) %s"
-                           % (path, length, size, where))
+        kc.check_glb_file(path, "(mesh of individual %r in %s)" % (iid, manifest_path))
+    except kc.GlbError as e:
+        raise KindredError(str(e))
 
 
 # --------------------------------------------------------------------------
 # Blender helpers
 
 
-def fix_numpy_for_old_gltf():
-    """Blender 3.4's glTF importer uses np.bool, removed in numpy 1.24."""
-    import warnings
-    try:
-        import numpy as np
-    except ImportError:
-        return
-    with warnings.catch_warnings():
-        warnings.simplefilter("ignore")  # numpy 1.24-1.26 warn on np.bool lookups
-        if not hasattr(np, "bool"):
-            np.bool = bool
+fix_numpy_for_old_gltf = kc.fix_numpy_for_old_gltf
 
 
 def clear_scene(bpy):
@@ -250,22 +227,10 @@ def clear_scene(bpy):
                 pass
 
 
-def op_props(op):
-    return set(op.get_rna_type().properties.keys())
-
-
 def import_glb(bpy, path):
     """Import one GLB; return the list of objects it created."""
     op = bpy.ops.import_scene.gltf
-    props = op_props(op)
-    wanted = {
-        "merge_vertices": False,          # keep glTF vertices as they are
-        "import_scene_as_collection": False,  # 4.5+: we make our own collections
-        "import_scene_extras": True,       # 4.4+: node extras -> custom properties
-        "import_select_created_objects": True,
-        "import_shading": "NORMALS",
-    }
-    kwargs = {k: v for k, v in wanted.items() if k in props}
+    kwargs = kc.filter_op_kwargs(op, kc.gltf_import_options())
     before = set(bpy.data.objects)
     try:
         result = op(filepath=path, **kwargs)
@@ -359,141 +324,64 @@ def poly_curve(bpy, name, points, coll, mat, thickness):
 
 
 # --------------------------------------------------------------------------
-# Build
+# Tree geometry (pure: no bpy)
 
 
-def build(bpy, ns):
-    manifest_path = os.path.abspath(ns.manifest)
-    m = load_manifest(manifest_path)
-    base = os.path.dirname(manifest_path)
-    inds = m["individuals"]
+def tree_geometry(inds, couples, boxes, spacing, row_spacing, pos=None):
+    """Where everything of the tree goes, in Blender world units (Z up, the
+    tree in the y = 0 plane), from the layout and the meshes' local bounding
+    boxes `boxes` {id: (lo xyz, hi xyz)}.
 
-    glbs = {}
-    for ind in inds:
-        p = os.path.normpath(os.path.join(base, ind["mesh"]))
-        check_glb(p, ind["id"], manifest_path)
-        glbs[ind["id"]] = p
-
-    fix_numpy_for_old_gltf()
-    clear_scene(bpy)
-    scene = bpy.context.scene
-    root = scene.collection
-    import_coll = new_collection(bpy, "kindred import", root)
-    try:
-        bpy.context.view_layer.active_layer_collection = \
-            bpy.context.view_layer.layer_collection.children[import_coll.name]
-    except Exception:
-        pass
-
-    gens = sorted({ind["generation"] for ind in inds})
-    gen_coll = {g: new_collection(bpy, "Generation %d" % g, root) for g in gens}
-    conn_coll = new_collection(bpy, "Connectors", root)
-    label_coll = new_collection(bpy, "Labels", root)
-
-    # Import every GLB and make one object per individual named by its id.
-    people = {}
-    for ind in inds:
-        iid = ind["id"]
-        created = import_glb(bpy, glbs[iid])
-        roots = [o for o in created if o.parent is None or o.parent not in created]
-        for mat in {s.material for o in created for s in getattr(o, "material_slots", []) if s.material}:
-            sync_viewport_colors(mat)
-        if len(roots) == 1 and roots[0].type == "MESH":
-            obj = roots[0]
-        else:
-            obj = bpy.data.objects.new(iid, None)
-            obj.empty_display_type = "PLAIN_AXES"
-            for r in roots:
-                r.parent = obj
-        obj.name = iid
-        if obj.name != iid:  # a name clash (e.g. mesh data or a leftover object)
-            other = bpy.data.objects.get(iid)
-            if other is not None and other is not obj:
-                other.name = iid + ".clash"
-            obj.name = iid
-        for o in created:
-            link_only(o, gen_coll[ind["generation"]])
-        if obj not in created:
-            gen_coll[ind["generation"]].objects.link(obj)
-        # Manifest data as custom properties (genotype/phenotype as JSON).
-        obj["kindred_id"] = iid
-        obj["kindred_sex"] = ind["sex"]
-        obj["kindred_generation"] = ind["generation"]
-        obj["kindred_founder"] = ind["founder"]
-        obj["kindred_father"] = ind["father"] or ""
-        obj["kindred_mother"] = ind["mother"] or ""
-        obj["kindred_mesh"] = ind["mesh"]
-        obj["kindred_layout"] = [float(ind["layout"][0]), float(ind["layout"][1])]
-        obj["kindred_genotype"] = json.dumps(ind.get("genotype", {}), sort_keys=True)
-        obj["kindred_phenotype"] = json.dumps(ind.get("phenotype", {}), sort_keys=True)
-        people[iid] = (obj, created)
-    bpy.data.collections.remove(import_coll)
-
-    # Sizes of the meshes (local bounding boxes, objects still at the origin).
-    bpy.context.view_layer.update()
-    boxes = {}
-    for iid, (obj, created) in people.items():
-        bb = world_bbox(created)
-        lo, hi = bb
-        loc = obj.matrix_world.translation
-        boxes[iid] = ([lo[k] - loc[k] for k in range(3)], [hi[k] - loc[k] for k in range(3)])
+    `pos` {id: (x, z)} overrides an individual's place (the add-on passes the
+    objects' current places, so connectors follow what the artist moved).
+    Returns a dict: pos {id: (x, z)}; marriages [(father, mother, [a, b])];
+    descents [(father, mother, child, points)]; labels [(id, text, (x, y, z))];
+    thickness (connector bevel), label_size, widest, tallest."""
     widest = max(hi[0] - lo[0] for lo, hi in boxes.values())
     tallest = max(hi[2] - lo[2] for lo, hi in boxes.values())
     widest = widest if widest > 1e-6 else 1.0
     tallest = tallest if tallest > 1e-6 else 1.0
-    spacing = ns.spacing if ns.spacing else 1.2 * widest
-    row_spacing = ns.row_spacing if ns.row_spacing else 1.6 * tallest
-    scene["kindred_spacing"] = spacing
-    scene["kindred_row_spacing"] = row_spacing
-    scene["kindred_manifest"] = manifest_path
-    scene["kindred_lineage"] = str(m.get("lineage", ""))
-    scene["kindred_seed"] = str(m.get("seed", ""))
-
-    # Place: x along the row, generation rows downwards.
-    pos = {}
+    place = {}
     for ind in inds:
-        obj, _ = people[ind["id"]]
         x, y = ind["layout"]
-        obj.location = (x * spacing, 0.0, -y * row_spacing)
-        pos[ind["id"]] = (x * spacing, -y * row_spacing)
-    bpy.context.view_layer.update()
+        place[ind["id"]] = (x * spacing, -y * row_spacing)
+    if pos:
+        place.update({k: v for k, v in pos.items() if k in place})
 
     def box(iid):
         lo, hi = boxes[iid]
-        px, pz = pos[iid]
+        px, pz = place[iid]
         return (px + lo[0], pz + lo[2], px + hi[0], pz + hi[2])  # xmin, zmin, xmax, zmax
 
-    thick = max(0.01, 0.012 * tallest)
-    line_mat = flat_material(bpy, "kindred connector", (0.08, 0.08, 0.1, 1.0))
-    text_mat = flat_material(bpy, "kindred label", (0.05, 0.05, 0.05, 1.0))
-    front = -max(abs(b[0][1]) for b in boxes.values()) * 0.0  # connectors in the y=0 plane
-
-    # Marriage and descent connectors.
-    for c in m.get("couples", []):
+    front = 0.0  # connectors in the y = 0 plane
+    marriages, descents = [], []
+    for c in couples:
         f, mo = c["father"], c["mother"]
+        if f not in place or mo not in place:
+            continue
         bf, bm = box(f), box(mo)
         zf = bf[1] + 0.55 * (bf[3] - bf[1])
         zm = bm[1] + 0.55 * (bm[3] - bm[1])
-        if abs(pos[f][1] - pos[mo][1]) < 1e-6:  # same row: a level line
+        if abs(place[f][1] - place[mo][1]) < 1e-6:  # same row: a level line
             zf = zm = (zf + zm) / 2
-        left, right = (f, mo) if pos[f][0] <= pos[mo][0] else (mo, f)
+        left, right = (f, mo) if place[f][0] <= place[mo][0] else (mo, f)
         bl, br = box(left), box(right)
         zl = zf if left == f else zm
         zr = zm if left == f else zf
         xl = bl[2] + 0.02 * widest
         xr = br[0] - 0.02 * widest
         if xr <= xl:  # overlapping people: join their centres
-            xl, xr = pos[left][0], pos[right][0]
+            xl, xr = place[left][0], place[right][0]
         a = (xl, front, zl)
         b = (xr, front, zr)
-        ob = poly_curve(bpy, "marriage:%s+%s" % (f, mo), [a, b], conn_coll, line_mat, thick)
-        ob["kindred_father"] = f
-        ob["kindred_mother"] = mo
+        marriages.append((f, mo, [a, b]))
         mid = ((a[0] + b[0]) / 2, front, (a[2] + b[2]) / 2)
         for ch in c.get("children", []):
+            if ch not in place:
+                continue
             bc = box(ch)
             top = bc[3] + 0.06 * tallest
-            cx = pos[ch][0]
+            cx = place[ch][0]
             parents_low = min(bf[1], bm[1])
             bus = (parents_low + top) / 2 if top < parents_low else (mid[2] + top) / 2
             pts = [mid, (mid[0], front, bus), (cx, front, bus), (cx, front, top)]
@@ -504,45 +392,211 @@ def build(bpy, ns):
                     clean.append(p)
             if len(clean) == 1:
                 clean.append((cx, front, top - 1e-3))
-            ob = poly_curve(bpy, "descent:%s+%s->%s" % (f, mo, ch), clean, conn_coll, line_mat, thick)
-            ob["kindred_father"] = f
-            ob["kindred_mother"] = mo
-            ob["kindred_child"] = ch
-
-    # Labels beneath each individual.
+            descents.append((f, mo, ch, clean))
     size = max(0.05, 0.07 * tallest)
+    labels = []
     for ind in inds:
         iid = ind["id"]
-        bx = box(iid)
-        cu = bpy.data.curves.new("label:" + iid, "FONT")
-        cu.body = "%s\n%s" % (iid, ind["sex"])
-        cu.align_x = "CENTER"
-        cu.align_y = "TOP"
-        cu.size = size
-        cu.materials.append(text_mat)
-        ob = bpy.data.objects.new("label:" + iid, cu)
-        ob.location = (pos[iid][0], front, bx[1] - 0.4 * size)
-        ob.rotation_euler = (math.pi / 2, 0.0, 0.0)  # text faces -Y, the camera
-        ob["kindred_id"] = iid
-        label_coll.objects.link(ob)
+        labels.append((iid, "%s\n%s" % (iid, ind["sex"]), (place[iid][0], front, box(iid)[1] - 0.4 * size)))
+    return {"pos": place, "marriages": marriages, "descents": descents, "labels": labels,
+            "thickness": max(0.01, 0.012 * tallest), "label_size": size,
+            "widest": widest, "tallest": tallest}
 
-    bpy.context.view_layer.update()
 
-    # Camera framing everything, sun, plain world.
-    everything = [o for o in scene.objects if o.type in ("MESH", "CURVE", "FONT")]
-    lo, hi = world_bbox(everything)
-    W, H = ns.resolution
+def tree_spacing(boxes, spacing=None, row_spacing=None):
+    """Metres per layout unit along a row and between rows: the options, or
+    1.2 x the widest and 1.6 x the tallest mesh."""
+    widest = max(hi[0] - lo[0] for lo, hi in boxes.values())
+    tallest = max(hi[2] - lo[2] for lo, hi in boxes.values())
+    widest = widest if widest > 1e-6 else 1.0
+    tallest = tallest if tallest > 1e-6 else 1.0
+    return (spacing if spacing else 1.2 * widest, row_spacing if row_spacing else 1.6 * tallest)
+
+
+def camera_frame(lo, hi, width, height):
+    """Orthographic camera framing the world box (lo, hi), looking along +Y:
+    (location, ortho_scale, clip_end)."""
     cx, cz = (lo[0] + hi[0]) / 2, (lo[2] + hi[2]) / 2
     bw, bh = max(hi[0] - lo[0], 1e-3), max(hi[2] - lo[2], 1e-3)
+    depth = max(hi[1] - lo[1], 1.0)
+    return (cx, lo[1] - 10.0 * depth - 10.0, cz), max(bw, bh * width / height) * 1.08, 20.0 * depth + 100.0
+
+
+# --------------------------------------------------------------------------
+# Build (bpy object creation)
+
+
+def set_person_props(obj, ind):
+    """Manifest data as custom properties (genotype/phenotype as JSON)."""
+    iid = ind["id"]
+    obj["kindred_id"] = iid
+    obj["kindred_sex"] = ind["sex"]
+    obj["kindred_generation"] = ind["generation"]
+    obj["kindred_founder"] = ind["founder"]
+    obj["kindred_father"] = ind["father"] or ""
+    obj["kindred_mother"] = ind["mother"] or ""
+    obj["kindred_mesh"] = ind["mesh"]
+    obj["kindred_layout"] = [float(ind["layout"][0]), float(ind["layout"][1])]
+    obj["kindred_genotype"] = json.dumps(ind.get("genotype", {}), sort_keys=True)
+    obj["kindred_phenotype"] = json.dumps(ind.get("phenotype", {}), sort_keys=True)
+
+
+def import_person(bpy, path, iid, coll):
+    """Import one individual's GLB into `coll` as one object named exactly
+    `iid` (the mesh, or an empty parenting all the GLB held): (obj, created)."""
+    created = import_glb(bpy, path)
+    roots = [o for o in created if o.parent is None or o.parent not in created]
+    for mat in {s.material for o in created for s in getattr(o, "material_slots", []) if s.material}:
+        sync_viewport_colors(mat)
+    if len(roots) == 1 and roots[0].type == "MESH":
+        obj = roots[0]
+    else:
+        obj = bpy.data.objects.new(iid, None)
+        obj.empty_display_type = "PLAIN_AXES"
+        for r in roots:
+            r.parent = obj
+    obj.name = iid
+    if obj.name != iid:  # a name clash (e.g. mesh data or a leftover object)
+        other = bpy.data.objects.get(iid)
+        if other is not None and other is not obj:
+            other.name = iid + ".clash"
+        obj.name = iid
+    for o in created:
+        link_only(o, coll)
+    if obj not in created:
+        coll.objects.link(obj)
+    return obj, created
+
+
+def local_bbox(bpy, obj, created):
+    """The bounding box of an individual's objects relative to its origin."""
+    bpy.context.view_layer.update()
+    lo, hi = world_bbox(created)
+    loc = obj.matrix_world.translation
+    return ([lo[k] - loc[k] for k in range(3)], [hi[k] - loc[k] for k in range(3)])
+
+
+def make_connectors(bpy, geo, coll, mat):
+    """Curve objects for the marriages and descents of tree_geometry()."""
+    thick = geo["thickness"]
+    for f, mo, pts in geo["marriages"]:
+        ob = poly_curve(bpy, "marriage:%s+%s" % (f, mo), pts, coll, mat, thick)
+        ob["kindred_father"] = f
+        ob["kindred_mother"] = mo
+    for f, mo, ch, pts in geo["descents"]:
+        ob = poly_curve(bpy, "descent:%s+%s->%s" % (f, mo, ch), pts, coll, mat, thick)
+        ob["kindred_father"] = f
+        ob["kindred_mother"] = mo
+        ob["kindred_child"] = ch
+
+
+def make_labels(bpy, geo, coll, mat):
+    """Text objects beneath each individual, facing the camera (-Y)."""
+    for iid, text, loc in geo["labels"]:
+        cu = bpy.data.curves.new("label:" + iid, "FONT")
+        cu.body = text
+        cu.align_x = "CENTER"
+        cu.align_y = "TOP"
+        cu.size = geo["label_size"]
+        cu.materials.append(mat)
+        ob = bpy.data.objects.new("label:" + iid, cu)
+        ob.location = loc
+        ob.rotation_euler = (math.pi / 2, 0.0, 0.0)
+        ob["kindred_id"] = iid
+        coll.objects.link(ob)
+
+
+class TreeBuilder:
+    """Imports a manifest as the family tree in steps, so the add-on can import
+    one individual per timer tick without freezing Blender: start(), then
+    step() until it returns False, then finish(). build() runs them at once."""
+
+    def __init__(self, bpy, manifest_path, spacing=None, row_spacing=None, resolution=(1920, 1080),
+                 clear=True):
+        self.bpy = bpy
+        self.manifest_path = os.path.abspath(manifest_path)
+        self.spacing, self.row_spacing = spacing, row_spacing
+        self.resolution = resolution
+        self.clear = clear
+        self.people = {}
+        self.boxes = {}
+        self.next = 0
+
+    def start(self):
+        bpy = self.bpy
+        self.m = m = load_manifest(self.manifest_path)
+        base = os.path.dirname(self.manifest_path)
+        self.inds = m["individuals"]
+        self.glbs = {}
+        for ind in self.inds:
+            p = os.path.normpath(os.path.join(base, ind["mesh"]))
+            check_glb(p, ind["id"], self.manifest_path)
+            self.glbs[ind["id"]] = p
+        fix_numpy_for_old_gltf()
+        if self.clear:
+            clear_scene(bpy)
+        root = bpy.context.scene.collection
+        self.gen_coll = {g: new_collection(bpy, "Generation %d" % g, root)
+                         for g in sorted({ind["generation"] for ind in self.inds})}
+        self.conn_coll = new_collection(bpy, "Connectors", root)
+        self.label_coll = new_collection(bpy, "Labels", root)
+        return len(self.inds)
+
+    def step(self):
+        """Import the next individual; False when all are in."""
+        if self.next >= len(self.inds):
+            return False
+        ind = self.inds[self.next]
+        self.next += 1
+        obj, created = import_person(self.bpy, self.glbs[ind["id"]], ind["id"], self.gen_coll[ind["generation"]])
+        set_person_props(obj, ind)
+        self.people[ind["id"]] = (obj, created)
+        self.boxes[ind["id"]] = local_bbox(self.bpy, obj, created)
+        return self.next < len(self.inds)
+
+    def finish(self):
+        bpy = self.bpy
+        scene = bpy.context.scene
+        spacing, row_spacing = tree_spacing(self.boxes, self.spacing, self.row_spacing)
+        scene["kindred_spacing"] = spacing
+        scene["kindred_row_spacing"] = row_spacing
+        scene["kindred_manifest"] = self.manifest_path
+        scene["kindred_lineage"] = str(self.m.get("lineage", ""))
+        scene["kindred_seed"] = str(self.m.get("seed", ""))
+        geo = tree_geometry(self.inds, self.m.get("couples", []), self.boxes, spacing, row_spacing)
+        for iid, (obj, _) in self.people.items():
+            x, z = geo["pos"][iid]
+            obj.location = (x, 0.0, z)
+        bpy.context.view_layer.update()
+        line_mat = flat_material(bpy, "kindred connector", (0.08, 0.08, 0.1, 1.0))
+        text_mat = flat_material(bpy, "kindred label", (0.05, 0.05, 0.05, 1.0))
+        make_connectors(bpy, geo, self.conn_coll, line_mat)
+        make_labels(bpy, geo, self.label_coll, text_mat)
+        bpy.context.view_layer.update()
+        frame_tree(bpy, scene, self.resolution)
+        return self.m, self.people
+
+
+def frame_tree(bpy, scene, resolution):
+    """Camera framing everything kindred made, a sun, a plain world, still
+    settings (replacing a previous tree camera, sun and world)."""
+    root = scene.collection
+    everything = [o for o in scene.objects if o.type in ("MESH", "CURVE", "FONT")]
+    lo, hi = world_bbox(everything)
+    W, H = resolution
+    loc, scale, clip_end = camera_frame(lo, hi, W, H)
+    for name in ("Tree Camera", "Sun"):
+        old = bpy.data.objects.get(name)
+        if old is not None:
+            bpy.data.objects.remove(old)
     cam_data = bpy.data.cameras.new("Tree Camera")
     cam_data.type = "ORTHO"
     cam_data.sensor_fit = "HORIZONTAL"
-    cam_data.ortho_scale = max(bw, bh * W / H) * 1.08
-    depth = max(hi[1] - lo[1], 1.0)
+    cam_data.ortho_scale = scale
     cam_data.clip_start = 0.01
-    cam_data.clip_end = 20.0 * depth + 100.0
+    cam_data.clip_end = clip_end
     cam = bpy.data.objects.new("Tree Camera", cam_data)
-    cam.location = (cx, lo[1] - 10.0 * depth - 10.0, cz)
+    cam.location = loc
     cam.rotation_euler = (math.pi / 2, 0.0, 0.0)
     root.objects.link(cam)
     scene.camera = cam
@@ -550,7 +604,7 @@ def build(bpy, ns):
     sun_data = bpy.data.lights.new("Sun", "SUN")
     sun_data.energy = 3.0
     sun = bpy.data.objects.new("Sun", sun_data)
-    sun.location = (cx, lo[1] - 5.0, hi[2] + 5.0)
+    sun.location = (loc[0], lo[1] - 5.0, hi[2] + 5.0)
     sun.rotation_euler = (math.radians(55), 0.0, math.radians(-20))
     root.objects.link(sun)
 
@@ -561,7 +615,15 @@ def build(bpy, ns):
     shading = scene.display.shading
     shading.light = "STUDIO"
     shading.color_type = "MATERIAL"
-    return m, people
+
+
+def build(bpy, ns):
+    """Import ns.manifest as the family tree (the whole scene is replaced)."""
+    tb = TreeBuilder(bpy, ns.manifest, ns.spacing, ns.row_spacing, tuple(ns.resolution))
+    tb.start()
+    while tb.step():
+        pass
+    return tb.finish()
 
 
 def plain_world(bpy, name, colour, background, strength):
@@ -856,6 +918,7 @@ def write_png(path, rgb):
     """Write an HxWx3 float array (0..1, sRGB) as an 8-bit RGB PNG."""
     import numpy as np
     import zlib
+    import struct
     a = np.clip(np.rint(rgb * 255.0), 0, 255).astype(np.uint8)
     h, w = a.shape[:2]
     raw = np.concatenate([np.zeros((h, 1), np.uint8), a.reshape(h, w * 3)], axis=1).tobytes()

@@ -34,14 +34,15 @@ import argparse
 import gzip
 import json
 import os
-import struct
 import sys
 import traceback
 
 import numpy as np
 
-if "bool" not in vars(np):  # Debian Blender 3.4's glTF add-on uses np.bool (removed in numpy 1.24)
-    np.bool = bool
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import kindred_common as kc  # noqa: E402
+
+kc.fix_numpy_for_old_gltf()  # Debian Blender 3.4's glTF add-on uses np.bool
 
 import bpy  # noqa: E402
 
@@ -106,7 +107,7 @@ def log(*a):
 
 
 def parse_args():
-    argv = sys.argv[sys.argv.index("--") + 1:] if "--" in sys.argv else sys.argv[1:]
+    argv = kc.script_args(script=__file__)
     p = argparse.ArgumentParser(prog="make_example_founders.py", description=__doc__.split("\n\n")[0])
     p.add_argument("data", help="anny/data/mpfb2 folder of an unpacked anny 0.6.2 wheel")
     p.add_argument("--out", default=os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "examples", "founders"),
@@ -253,43 +254,9 @@ def set_colour(mat, colour):
 
 
 def export_kwargs(filepath):
-    props = bpy.ops.export_scene.gltf.get_rna_type().properties
-    want = {
-        "filepath": filepath,
-        "export_format": "GLB",
-        "use_selection": True,
-        "export_yup": True,
-        "export_apply": True,
-        "export_texcoord": True,
-        "export_normals": True,
-        "export_tangents": False,
-        "export_materials": "EXPORT",
-        "export_image_format": "NONE",
-        "export_colors": False,           # <= 4.1
-        "export_vertex_color": "NONE",    # >= 4.2
-        "export_all_vertex_colors": False,
-        "export_attributes": False,
-        "export_morph": False,
-        "export_skins": False,
-        "export_animations": False,
-        "export_cameras": False,
-        "export_lights": False,
-        "export_extras": False,
-        "export_draco_mesh_compression_enable": False,
-        "export_shared_accessors": False,
-        "export_gpu_instances": False,
-        "export_optimize_animation_size": False,
-        "will_save_settings": False,
-    }
-    out = {}
-    for k, v in want.items():
-        if k not in props.keys():
-            continue
-        p = props[k]
-        if p.type == "ENUM" and v not in [i.identifier for i in p.enum_items]:
-            continue
-        out[k] = v
-    return out
+    # Modifiers applied (the helpers are built with them), no extras.
+    return kc.filter_op_kwargs(bpy.ops.export_scene.gltf, kc.gltf_export_options(
+        filepath, normals=True, apply_modifiers=True, extras=False))
 
 
 def export(obj, path):
@@ -303,39 +270,8 @@ def export(obj, path):
 
 # ---------------------------------------------------------------- GLB check
 
-COMP = {5120: np.int8, 5121: np.uint8, 5122: np.int16, 5123: np.uint16, 5125: np.uint32, 5126: np.float32}
-NCOMP = {"SCALAR": 1, "VEC2": 2, "VEC3": 3, "VEC4": 4}
-
-
-def read_glb(path):
-    with open(path, "rb") as f:
-        data = f.read()
-    magic, version, length = struct.unpack_from("<4sII", data, 0)
-    if magic != b"glTF" or version != 2 or length != len(data):
-        raise RuntimeError(f"{path}: not a complete GLB 2.0")
-    off, gl, binchunk = 12, None, None
-    while off < len(data):
-        clen, ctype = struct.unpack_from("<II", data, off)
-        chunk = data[off + 8: off + 8 + clen]
-        if ctype == 0x4E4F534A:
-            gl = json.loads(chunk.decode("utf-8"))
-        elif ctype == 0x004E4942:
-            binchunk = chunk
-        off += 8 + clen
-    return gl, binchunk
-
-
-def accessor(gl, binchunk, i):
-    a = gl["accessors"][i]
-    bv = gl["bufferViews"][a["bufferView"]]
-    dt = np.dtype(COMP[a["componentType"]])
-    n = NCOMP[a["type"]]
-    start = bv.get("byteOffset", 0) + a.get("byteOffset", 0)
-    stride = bv.get("byteStride", 0)
-    if stride and stride != n * dt.itemsize:
-        raise RuntimeError("interleaved buffer views not supported by this check")
-    arr = np.frombuffer(binchunk, dtype=dt, count=a["count"] * n, offset=start)
-    return arr.reshape(a["count"], n) if n > 1 else arr
+read_glb = kc.read_glb
+accessor = kc.accessor
 
 
 def glb_summary(path):

@@ -1,8 +1,9 @@
 //! Calling Blender for the family-tree step.
 //!
-//! The tree script (`blender_scripts/kindred_tree.py`) is built into the
-//! binary, so `kindred tree` works wherever kindred is installed: it is
-//! written to a temporary file and run with
+//! The tree script (`blender_scripts/kindred_tree.py`) and the helper module
+//! it imports (`kindred_common.py`) are built into the binary, so `kindred
+//! tree` works wherever kindred is installed: both are written to a temporary
+//! folder and the script is run with
 //! `blender --background --factory-startup --python-exit-code 1 --python SCRIPT -- ARGS`.
 
 use std::path::{Path, PathBuf};
@@ -12,6 +13,9 @@ use crate::error::{Error, Result};
 
 /// The tree script, as shipped in `blender_scripts/`.
 pub const TREE_SCRIPT: &str = include_str!("../blender_scripts/kindred_tree.py");
+
+/// The bpy-free helper module the tree script imports, written beside it.
+pub const COMMON_SCRIPT: &str = include_str!("../blender_scripts/kindred_common.py");
 
 /// Environment variable naming the Blender executable.
 pub const BLENDER_ENV: &str = "KINDRED_BLENDER";
@@ -100,6 +104,8 @@ pub fn tree_with_portraits(options: &TreeOptions, portraits: &PortraitOptions) -
     let script_dir = tempfile_dir(options.scratch.as_deref())?;
     let script = script_dir.join("kindred_tree.py");
     std::fs::write(&script, TREE_SCRIPT).map_err(|e| Error::io("write", &script, e))?;
+    let common = script_dir.join("kindred_common.py");
+    std::fs::write(&common, COMMON_SCRIPT).map_err(|e| Error::io("write", &common, e))?;
     let mut command = Command::new(&blender);
     command
         .args([

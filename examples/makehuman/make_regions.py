@@ -23,13 +23,14 @@ import argparse
 import gzip
 import json
 import os
-import struct
 import sys
 
 import numpy as np
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 ROOT = os.path.normpath(os.path.join(HERE, "..", ".."))
+sys.path.insert(0, os.path.join(ROOT, "blender_scripts"))
+import kindred_common as kc  # noqa: E402
 NBODY = 13380
 MACROS = [f"macrodetails/{e}-{s}-young" for e in ("african", "asian", "caucasian") for s in ("female", "male")]
 
@@ -63,20 +64,9 @@ def target_set(data, rel, frac=0.0):
 # ------------------------------------------------------------------ GLB reading (for the checks)
 
 def glb_positions(path):
-    data = open(path, "rb").read()
-    magic, _, length = struct.unpack_from("<4sII", data, 0)
-    if magic != b"glTF" or length != len(data):
-        raise RuntimeError(f"{path}: not a complete GLB")
-    jlen = struct.unpack_from("<I", data, 12)[0]
-    gl = json.loads(data[20:20 + jlen])
-    binoff = 20 + jlen + 8
-    out = []
-    for p in gl["meshes"][0]["primitives"]:
-        a = gl["accessors"][p["attributes"]["POSITION"]]
-        bv = gl["bufferViews"][a["bufferView"]]
-        start = binoff + bv.get("byteOffset", 0) + a.get("byteOffset", 0)
-        out.append(np.frombuffer(data, dtype="<f4", count=3 * a["count"], offset=start).reshape(-1, 3))
-    return np.concatenate(out).astype(np.float64)
+    """glTF positions of a founder's first mesh, primitives in order."""
+    doc, binchunk = kc.read_glb(path)
+    return kc.glb_positions(doc, binchunk).astype(np.float64)
 
 
 # ------------------------------------------------------------------ landmark rules

@@ -9,7 +9,8 @@ const UV_TOLERANCE: f32 = 1e-5;
 
 /// Advice appended to every mismatch.
 pub const ADVICE: &str = "export every founder from one mesh (same object, different shapes), smooth-shaded, \
-with Compression off, and triangulate quads the same way (e.g. a Triangulate modifier applied before shaping)";
+with Compression off, through kindred's export_founders.py or Blender add-on (they split quads along \
+the same diagonals for every founder; Blender's own exporter splits each quad by its shape)";
 
 /// The first difference between two topologies, described for the user, or
 /// `None` when they match. `reference` names the first founder's file.

@@ -16,9 +16,12 @@ import sys
 
 import bpy
 
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "blender_scripts"))
+import kindred_common as kc  # noqa: E402
+
 
 def args():
-    return sys.argv[sys.argv.index("--") + 1:] if "--" in sys.argv else sys.argv[1:]
+    return kc.script_args(script=__file__)
 
 
 _proto = {}

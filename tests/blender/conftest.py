@@ -11,6 +11,7 @@ import os
 import shutil
 import struct
 import subprocess
+import sys
 import zlib
 from pathlib import Path
 
@@ -19,6 +20,8 @@ import pytest
 
 REPO = Path(__file__).resolve().parents[2]
 SCRIPTS = REPO / "blender_scripts"
+sys.path.insert(0, str(SCRIPTS))
+import kindred_common as kc  # noqa: E402  (the scripts' bpy-free helpers)
 HERE = Path(__file__).resolve().parent
 VENV_PY = REPO / ".venv" / "bin" / "python"
 SETUP_HINT = "run scripts/setup.sh (installs Debian's blender 3.4 and .venv with bpy==5.0.1)"
@@ -209,48 +212,17 @@ def rust_lineage(name, request, tmp_path_factory):
 # GLB and PNG readers (pure Python + numpy)
 
 
-COMPONENT = {5120: np.int8, 5121: np.uint8, 5122: np.int16, 5123: np.uint16, 5125: np.uint32, 5126: np.float32}
-NCOMP = {"SCALAR": 1, "VEC2": 2, "VEC3": 3, "VEC4": 4, "MAT4": 16}
-
-
 def read_glb(path):
-    data = Path(path).read_bytes()
-    magic, version, length = struct.unpack_from("<4sII", data, 0)
-    assert magic == b"glTF", "%s: not a GLB" % path
-    assert version == 2 and length == len(data), "%s: bad GLB header" % path
-    off = 12
-    doc, binchunk = None, b""
-    while off < length:
-        clen, ctype = struct.unpack_from("<II", data, off)
-        chunk = data[off + 8: off + 8 + clen]
-        if ctype == 0x4E4F534A:
-            doc = json.loads(chunk.decode("utf-8"))
-        elif ctype == 0x004E4942:
-            binchunk = chunk
-        off += 8 + clen
-    assert doc is not None, "%s: no JSON chunk" % path
-    return doc, binchunk
+    """(JSON document, BIN chunk) of a GLB (kindred_common's reader)."""
+    return kc.read_glb(str(path))
 
 
-def accessor(doc, binchunk, index):
-    acc = doc["accessors"][index]
-    bv = doc["bufferViews"][acc["bufferView"]]
-    dt = np.dtype(COMPONENT[acc["componentType"]])
-    n = NCOMP[acc["type"]]
-    start = bv.get("byteOffset", 0) + acc.get("byteOffset", 0)
-    stride = bv.get("byteStride", dt.itemsize * n)
-    if stride == dt.itemsize * n:
-        arr = np.frombuffer(binchunk, dtype=dt, count=acc["count"] * n, offset=start)
-        return arr.reshape(acc["count"], n) if n > 1 else arr
-    rows = [np.frombuffer(binchunk, dtype=dt, count=n, offset=start + i * stride) for i in range(acc["count"])]
-    return np.array(rows)
+accessor = kc.accessor
 
 
 def glb_vertex_count(path):
     """Sum of the POSITION accessor counts of every primitive of every mesh."""
-    doc, _ = read_glb(path)
-    return sum(doc["accessors"][p["attributes"]["POSITION"]]["count"]
-               for m in doc.get("meshes", []) for p in m["primitives"])
+    return kc.glb_vertex_count(read_glb(path)[0])
 
 
 def read_png(path):

@@ -7,6 +7,9 @@ import os
 import sys
 
 import bpy
+
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "blender_scripts"))
+import kindred_common as kc  # noqa: E402
 from mathutils import Vector
 from bpy_extras.object_utils import world_to_camera_view
 
@@ -32,7 +35,7 @@ def subtree(o):
 
 
 def main():
-    args = sys.argv[sys.argv.index("--") + 1:] if "--" in sys.argv else sys.argv[1:]
+    args = kc.script_args(script=__file__)
     blend, out = args[0], args[1]
     bpy.ops.wm.open_mainfile(filepath=os.path.abspath(blend))
     scene = bpy.context.scene

@@ -12,6 +12,9 @@ import sys
 
 import bpy
 
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "blender_scripts"))
+import kindred_common as kc  # noqa: E402
+
 # 3 generations, one outsider, two couples.
 PEOPLE = [
     # id, sex, gen, founder, father, mother, layout
@@ -28,19 +31,14 @@ COUPLES = [
 ]
 
 
-def export_props():
-    return set(bpy.ops.export_scene.gltf.get_rna_type().properties.keys())
-
-
 def main():
-    args = sys.argv[sys.argv.index("--") + 1:] if "--" in sys.argv else sys.argv[1:]
+    args = kc.script_args(script=__file__)
     out = os.path.abspath(args[0])
     os.makedirs(os.path.join(out, "individuals"), exist_ok=True)
     for o in list(bpy.data.objects):
         bpy.data.objects.remove(o)
     skin = bpy.data.materials.new("skin")
     eye = bpy.data.materials.new("eye")
-    props = export_props()
     individuals = []
     for n, (iid, sex, gen, founder, father, mother, layout) in enumerate(PEOPLE):
         seg = 12 + 2 * n
@@ -73,14 +71,8 @@ def main():
         ob.select_set(True)
         bpy.context.view_layer.objects.active = ob
         path = os.path.join(out, "individuals", iid + ".glb")
-        kw = dict(filepath=path, export_format="GLB", use_selection=True, export_extras=True,
-                  export_yup=True, export_apply=False, export_animations=False,
-                  export_morph=False, export_draco_mesh_compression_enable=False)
-        if "export_colors" in props:
-            kw["export_colors"] = False
-        if "export_vertex_color" in props:
-            kw["export_vertex_color"] = "NONE"
-        bpy.ops.export_scene.gltf(**{k: v for k, v in kw.items() if k in props})
+        op = bpy.ops.export_scene.gltf
+        op(**kc.filter_op_kwargs(op, kc.gltf_export_options(path, normals=True)))
         individuals.append({
             "id": iid, "sex": sex, "generation": gen, "founder": founder,
             "father": father, "mother": mother,

@@ -148,3 +148,57 @@ def test_unknown_object_fails(blender, variants, tmp_path):
     p = export(blender, blend, tmp_path / "drop", "--objects", "v_a", "nobody", check=False)
     assert p.returncode == 1
     assert "nobody" in p.stderr and "export_founders: error:" in p.stderr
+
+
+# --------------------------------------------------------------------------
+# Quad founders and the shape-key crash (issue 11, item 3)
+
+
+@pytest.fixture(scope="session")
+def quads(blender, tmp_path_factory):
+    """build_quads.py's .blend, built by the Blender under test."""
+    d = tmp_path_factory.mktemp("quads-" + blender.kind)
+    blend = d / "quads.blend"
+    blender.run(HERE / "build_quads.py", blend, check=True)
+    return blend
+
+
+@pytest.mark.parametrize("how", ["objects", "shape-keys"])
+def test_quad_founders_get_the_same_triangles(blender, quads, tmp_path, how):
+    """Blender's exporter splits a quad along the diagonal that suits its
+    shape: before the fix qb.glb got other index buffers than qa.glb (and the
+    exporter blamed "vertex order", wrote them and exited 0)."""
+    out = tmp_path / "drop"
+    args = ["--objects", "qa", "qb"] if how == "objects" else ["--shape-keys", "quads"]
+    p = export(blender, quads, out, *args)
+    assert "warning" not in p.stderr, p.stderr[-3000:]
+    assert "triangulated" in p.stdout, p.stdout[-2000:]
+    _, prims_a, pos_a, idx_a = glb_facts(out / "qa.glb")
+    _, prims_b, pos_b, idx_b = glb_facts(out / "qb.glb")
+    assert len(pos_a) == len(pos_b)
+    assert idx_a == idx_b, "quad founders exported with different triangles"
+    assert not np.allclose(pos_a, pos_b), "the two shapes exported identically"
+    # Every triangle of qb stays unfolded in the plane when split as qa was
+    # (the exporter must not have flipped any face of the concave shape).
+    tri = pos_b[np.asarray(idx_b[0]).reshape(-1, 3)]
+    e1, e2 = tri[:, 1] - tri[:, 0], tri[:, 2] - tri[:, 0]
+    assert (np.cross(e1, e2)[:, 1] != 0).all()  # glTF Y up: no degenerate triangles
+
+
+def test_shape_key_export_does_not_crash(bpy50, tmp_path):
+    """20 runs of --shape-keys on a triangulated Suzanne: bpy 5.0.1 segfaulted
+    (exit 139, no message) in most runs before the exporter updated the view
+    layer after removing each temporary object."""
+    d = tmp_path / "blend"
+    d.mkdir()
+    blend = d / "quads.blend"
+    bpy50.run(HERE / "build_quads.py", blend, check=True)
+    codes = []
+    for i in range(20):
+        out = tmp_path / ("drop%d" % i)
+        p = bpy50.run_on_blend(blend, EXPORT, "--out", out, "--shape-keys", "tri_keys")
+        codes.append(p.returncode)
+        if p.returncode == 0:
+            assert sorted(x.name for x in out.glob("*.glb")) == ["t1.glb", "t2.glb"]
+    assert codes == [0] * 20, "exit codes of 20 runs: %s" % codes
+
