@@ -338,7 +338,7 @@ def make_temp(bpy, name, obj, key, keep_transform, ref_co):
     tmp = bpy.data.objects.new(name, me)
     bpy.context.scene.collection.objects.link(tmp)
     if me.shape_keys is not None:
-        tmp.shape_key_clear()
+        drop_shape_keys(bpy, tmp)
     me.vertices.foreach_set("co", co)
     if non_triangles(me):
         triangulate_like(me, ref_co)
@@ -352,6 +352,17 @@ def make_temp(bpy, name, obj, key, keep_transform, ref_co):
                 me.flip_normals()
     me.update()
     return tmp, renamed
+
+
+def drop_shape_keys(bpy, tmp):
+    """Clear the copied shape keys of a temporary object and delete their Key
+    datablock: shape_key_clear() leaves it behind with no owner, and saving
+    the .blend then reports "ShapeKey ... has an invalid 'from' pointer"."""
+    name = tmp.data.shape_keys.name
+    tmp.shape_key_clear()
+    key = bpy.data.shape_keys.get(name)
+    if key is not None and tmp.data.shape_keys is None:  # the copy's Key, now nobody's
+        bpy.data.batch_remove(ids=(key,))
 
 
 def remove_temp(bpy, tmp, renamed):

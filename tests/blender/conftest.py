@@ -51,15 +51,16 @@ class Blender:
                     "--python", str(script), "--"] + [str(a) for a in args]
         return [str(VENV_PY), str(script), "--blend", str(blend)] + [str(a) for a in args]
 
-    def run(self, script, *args, timeout=900, check=False, cwd=None):
-        return self._run(self.command(script, args), timeout, check, cwd)
+    def run(self, script, *args, timeout=900, check=False, cwd=None, env=None):
+        return self._run(self.command(script, args), timeout, check, cwd, env)
 
     def run_on_blend(self, blend, script, *args, timeout=900, check=False):
         return self._run(self.command_with_blend(blend, script, args), timeout, check, None)
 
-    def _run(self, cmd, timeout, check, cwd):
+    def _run(self, cmd, timeout, check, cwd, extra_env=None):
         env = dict(os.environ)
         env.pop("PYTHONPATH", None)
+        env.update(extra_env or {})
         p = subprocess.run(cmd, capture_output=True, text=True, timeout=timeout,
                            cwd=cwd or str(REPO), env=env, stdin=subprocess.DEVNULL)
         if check and p.returncode != 0:
