@@ -95,7 +95,7 @@ def _swap_mesh(obj, path, iid, scratch):
 def live_update(out_dir):
     """Bring the scene in line with the build in `out_dir`: re-import the
     individuals whose GLB changed, import new ones, remove gone ones, redraw
-    the connectors when the family changed. Returns a dict of id lists
+    the connectors from where the individuals stand now. Returns a dict of id lists
     (changed, added, removed, unchanged)."""
     manifest_path = os.path.join(out_dir, "manifest.json")
     m = kt.load_manifest(manifest_path)
@@ -153,8 +153,8 @@ def live_update(out_dir):
         bpy.data.collections.remove(scratch)
     old_couples = scene.get("kindred_couples", "")
     couples = json.dumps(m.get("couples", []), sort_keys=True)
-    if report["added"] or report["removed"] or old_couples != couples:
-        redraw_connectors(m)
+    if report["changed"] or report["added"] or report["removed"] or old_couples != couples:
+        redraw_connectors(m)  # from where everyone stands now, around the new meshes
     scene["kindred_couples"] = couples
     scene["kindred_manifest"] = manifest_path
     bpy.context.view_layer.update()

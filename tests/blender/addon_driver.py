@@ -138,6 +138,22 @@ def main():
     step("exported", sexes=sexes, files=sorted(os.listdir(drop)),
          founders=json.load(open(os.path.join(drop, "founders.json")))["founders"])
 
+    # Objects mode: mark and unmark a selected object.
+    s.founder_mode = "OBJECTS"
+    for o in bpy.context.view_layer.objects:
+        o.select_set(False)
+    bpy.ops.mesh.primitive_cube_add(size=0.3, location=(-6.0, 0.0, 0.0))
+    cube = bpy.context.active_object
+    cube.select_set(True)
+    assert bpy.ops.kindred.mark_founder(sex="male") == {"FINISHED"}
+    marked = (cube.get("kindred_sex"), bool(cube.get("kindred_founder")),
+              [o.name for o in ops_mod.marked_founders(bpy.context.scene)])
+    assert bpy.ops.kindred.unmark_founder() == {"FINISHED"}
+    step("objects_mode", marked=list(marked), after_unmark=sorted(k for k in cube.keys() if k.startswith("kindred")))
+    bpy.data.objects.remove(cube)
+    s.founder_mode = "SHAPE_KEYS"
+    bpy.context.view_layer.objects.active = ob
+
     # Lineage: created by `kindred init`, or refused clearly by an older kindred.
     s.lineage = ""
     try:
@@ -151,6 +167,12 @@ def main():
         shutil.copy(os.path.join(work, "fallback_regions.toml"), os.path.join(drop, "regions.toml"))
         s.lineage = lineage
     step("lineage", created=created, message=create_msg, path=s.lineage)
+
+    # Cancel: a Breed stopped at once leaves no task and no tree.
+    assert bpy.ops.kindred.breed() == {"FINISHED"}
+    assert bpy.ops.kindred.cancel() == {"FINISHED"}
+    step("cancelled", task=ops_mod.STATE["task"] is not None, status=ops_mod.STATE["status"],
+         in_scene=len(mod.scene.people()))
 
     # Breed: returns at once; the tree comes in over timer ticks.
     t0 = time.time()
@@ -229,6 +251,8 @@ def main():
     step("live_update", report=report,
          files_changed=sorted(i for i in sha_after if sha_after[i] != sha_before.get(i)), moved_id=child, moved_to=moved_to, location_now=list(tree[child].location),
          artist_prop="artist_prop" in bpy.data.objects,
+         descent_end_x=[o.data.splines[0].points[len(o.data.splines[0].points) - 1].co[0]
+                        for o in bpy.data.objects if o.name.startswith("descent:") and o.name.endswith("->" + child)],
          mesh_changed=sorted(i for i in after if after[i] != before.get(i)),
          data_renamed=sorted(i for i in tree if tree[i].data.name != data_before.get(i)),
          individuals=[{k: i[k] for k in ("id", "father", "mother", "founder")} for i in m2["individuals"]],
@@ -263,8 +287,12 @@ def main():
 
     # Preview children of a couple: keep them, then preview again and discard.
     c0 = manifest["couples"][-1]  # the last couple: heterozygous parents
-    for o in bpy.context.view_layer.objects:
-        o.select_set(o.get("kindred_id") in (c0["father"], c0["mother"]) and not o.name.startswith("label:"))
+    def select_couple():
+        for o in bpy.context.view_layer.objects:
+            o.select_set(o.get("kindred_id") in (c0["father"], c0["mother"]) and not o.name.startswith("label:")
+                         and not o.get("kindred_kept"))
+
+    select_couple()
     s.preview_count = 3
     assert bpy.ops.kindred.preview_children() == {"FINISHED"}
     status, error = ops_mod.pump()
@@ -276,6 +304,7 @@ def main():
                    if iid in (c0["father"], c0["mother"])}
     kept = bpy.ops.kindred.preview_keep() == {"FINISHED"}
     kept_coll = bpy.data.collections.get("Kindred Kept Children")
+    select_couple()  # importing selects what it made
     assert bpy.ops.kindred.preview_children() == {"FINISHED"}
     ops_mod.pump()
     second = sorted(o.name for o in bpy.data.collections["Kindred Preview"].objects)

@@ -107,6 +107,15 @@ def test_export_founders_from_the_scene(addon_run):
     assert {"ann.glb", "bob.glb", "cat.glb", "dan.glb", "founders.json"} <= set(e["files"])
 
 
+def test_mark_unmark_objects_and_cancel(addon_run):
+    facts, _ = addon_run
+    om = facts["objects_mode"]
+    assert om["marked"][:2] == ["male", True] and len(om["marked"][2]) == 1, om
+    assert om["after_unmark"] == [], om
+    c = facts["cancelled"]
+    assert not c["task"] and c["status"] == "cancelled" and c["in_scene"] == 0, c
+
+
 def test_create_lineage(addon_run, kindred_bin):
     """`kindred init` writes the lineage when the binary has it; until then the
     add-on's refusal must say so (the lineage is then the hand-written one)."""
@@ -149,10 +158,11 @@ def test_live_reimports_only_what_changed_and_keeps_edits(addon_run):
     assert lu["mesh_changed"] == expected, "only the changed individuals' meshes may change"
     assert lu["location_now"] == pytest.approx(lu["moved_to"]), "the artist's placement was lost"
     assert lu["artist_prop"], "the artist's object was removed"
+    assert lu["descent_end_x"] == pytest.approx([lu["moved_to"][0]]), "the connector must reach the moved child"
     assert lu["rendered"]
 
 
-def test_inspect_and_zone(addon_run, blender):
+def test_inspect_and_zone(addon_run):
     facts, _ = addon_run
     ins = facts["inspect"]
     assert ins["ok"] and "paternal allele" in ins["text"] and "carries hidden" in ins["text"]
@@ -164,11 +174,9 @@ def test_inspect_and_zone(addon_run, blender):
     view = {r[0]: r for r in ins["view"]}
     assert view["nose_width"][1] in ("ann", "bob", "cat", "dan")
     z = ins["zone"]
-    if blender.kind == "bpy-5.0":
-        assert z["result"] == ["FINISHED"], z
-        assert z["n"] > 3 and z["max"] == pytest.approx(1.0), z
-    else:  # Blender 3.4 runs Python 3.10: no tomllib to read the regions file
-        assert z["result"] == ["CANCELLED"] and "tomllib" in z["message"], z
+    # (Debian's Blender 3.4 runs the system Python 3.11, which has tomllib.)
+    assert z["result"] == ["FINISHED"], z
+    assert z["n"] > 3 and z["max"] == pytest.approx(1.0), "the landmark vertex itself must weigh 1: %s" % z
 
 
 def test_preview_children(addon_run):
