@@ -269,7 +269,14 @@ def main():
     genotype = json.loads(obj["kindred_genotype"])
     view = mod.core.manifest_view({"genotype": genotype, "phenotype": json.loads(obj["kindred_phenotype"])})
     zone = {}
-    gene = "nose_width"
+    gene = None  # the first gene with a landmark zone (kindred init places one per gene)
+    for g in genotype:
+        try:
+            mod.core.gene_zone(s.lineage, g)
+            gene = g
+            break
+        except mod.core.AddonError:
+            continue
     try:
         res = bpy.ops.kindred.highlight_zone(gene=gene)
         g = obj.vertex_groups.get("kindred zone")
@@ -279,7 +286,7 @@ def main():
                 for ge in v.groups:
                     if ge.group == g.index:
                         weights[v.index] = ge.weight
-        zone = {"result": sorted(res), "n": len(weights), "max": max(weights.values()) if weights else 0,
+        zone = {"gene": gene, "result": sorted(res), "n": len(weights), "max": max(weights.values()) if weights else 0,
                 "message": ops_mod.STATE["status"]}
     except RuntimeError as e:
         zone = {"result": ["CANCELLED"], "message": str(e)}

@@ -253,3 +253,22 @@ def test_not_a_glb_fails_on_import(blender, broken):
     data = struct.pack("<4sII", b"glTF", 2, 12 + 8 + len(body)) + struct.pack("<II", len(body), 0x4E4F534A) + body
     glb.write_bytes(data)
     _expect_failure(blender, broken, glb)
+
+
+def test_tree_geometry_is_pure_python():
+    """The layout geometry needs no bpy (the add-on and the script share it)."""
+    import importlib
+    kt = importlib.import_module("kindred_tree")
+    assert "bpy" not in kt.__dict__
+    inds = [{"id": "f", "sex": "male", "layout": [0, 0]}, {"id": "m", "sex": "female", "layout": [1, 0]},
+            {"id": "c", "sex": "female", "layout": [0.5, 1]}]
+    boxes = {i["id"]: ([-0.2, -0.1, 0.0], [0.2, 0.1, 1.7]) for i in inds}
+    geo = kt.tree_geometry(inds, [{"father": "f", "mother": "m", "children": ["c"]}], boxes, 1.0, 2.0)
+    assert geo["pos"] == {"f": (0.0, 0.0), "m": (1.0, 0.0), "c": (0.5, -2.0)}
+    (_, _, (a, b)), = geo["marriages"]
+    assert a[0] == pytest.approx(0.2 + 0.02 * 0.4) and b[0] == pytest.approx(0.8 - 0.02 * 0.4)
+    (_, _, child, pts), = geo["descents"]
+    assert child == "c" and pts[-1][0] == pytest.approx(0.5) and pts[-1][2] > -2.0 + 1.7
+    moved = kt.tree_geometry(inds, [{"father": "f", "mother": "m", "children": ["c"]}], boxes, 1.0, 2.0,
+                             pos={"c": (3.0, -2.0)})
+    assert moved["descents"][0][3][-1][0] == pytest.approx(3.0)
