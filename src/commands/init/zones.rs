@@ -31,6 +31,8 @@ pub const STOP_SHARE: f32 = 0.25;
 /// No zone at all when the best score is below this share of the diagonal:
 /// the founders are the same shape (up to placement and size).
 pub const SAME_SHAPE_SHARE: f32 = 1e-4;
+/// Zones are scored on at most about this many vertices (every k-th).
+const MAX_SAMPLES: usize = 20_000;
 /// Zone centres are at least this many radii apart.
 const SEPARATION: f32 = 1.5;
 
@@ -88,9 +90,14 @@ pub fn place(meshes: &[(&[Vec3], Sex)]) -> (Vec<Placed>, f32) {
         .map(|s| (s / meshes.len() as f32).sqrt())
         .collect();
     let radius = RADIUS_SHARE * diagonal;
-    let grid = Grid::new(&mean, radius);
-    let score: Vec<f32> = (0..n)
-        .map(|v| {
+    // Scores on every `stride`-th vertex only: a ball query costs about the
+    // ball's vertices, so a large mesh is sampled down (meshes up to
+    // MAX_SAMPLES vertices are looked at whole).
+    let stride = n.div_ceil(MAX_SAMPLES);
+    let grid = Grid::new(&mean, stride, radius);
+    let mut score = vec![f32::NEG_INFINITY; n];
+    for v in (0..n).step_by(stride) {
+        score[v] = {
             let (mut sum, mut weight) = (0f32, 0f32);
             grid.within(&mean, mean[v], radius, |u, d| {
                 let w = (radius - d) / radius;
@@ -98,9 +105,9 @@ pub fn place(meshes: &[(&[Vec3], Sex)]) -> (Vec<Placed>, f32) {
                 weight += w;
             });
             if weight > 0.0 { sum / weight } else { 0.0 }
-        })
-        .collect();
-    let mut open = vec![true; n];
+        };
+    }
+    let mut open: Vec<bool> = (0..n).map(|v| v % stride == 0).collect();
     let mut placed: Vec<Placed> = Vec::new();
     while placed.len() < MAX_ZONES {
         // Highest score, lowest index on ties: deterministic.
@@ -119,7 +126,7 @@ pub fn place(meshes: &[(&[Vec3], Sex)]) -> (Vec<Placed>, f32) {
         placed.push(Placed {
             vertex: v as u32,
             at: mean[v],
-            radius: sphere_radius(&grid, &mean, v, radius),
+            radius: sphere_radius(&mean, v, radius),
             spread: score[v],
         });
     }
@@ -129,9 +136,8 @@ pub fn place(meshes: &[(&[Vec3], Sex)]) -> (Vec<Placed>, f32) {
 /// `radius`, grown when its sphere around `v` would hold fewer than
 /// [`MIN_SPHERE_VERTICES`] vertices (a coarse mesh), to just past the
 /// distance that holds them.
-fn sphere_radius(grid: &Grid, mean: &[Vec3], v: usize, radius: f32) -> f32 {
-    let mut inside = 0;
-    grid.within(mean, mean[v], radius, |_, _| inside += 1);
+fn sphere_radius(mean: &[Vec3], v: usize, radius: f32) -> f32 {
+    let inside = mean.iter().filter(|p| p.distance(mean[v]) < radius).count();
     if inside > MIN_SPHERE_VERTICES {
         return radius;
     }
@@ -142,8 +148,8 @@ fn sphere_radius(grid: &Grid, mean: &[Vec3], v: usize, radius: f32) -> f32 {
     (d[k] * 1.25).max(radius)
 }
 
-/// A uniform grid over the vertices, cells of the query radius: a ball
-/// query looks at the 27 cells around its centre.
+/// A uniform grid over every `stride`-th vertex, cells of the query
+/// radius: a ball query looks at the 27 cells around its centre.
 struct Grid {
     lo: Vec3,
     cell: f32,
@@ -153,7 +159,7 @@ struct Grid {
 }
 
 impl Grid {
-    fn new(points: &[Vec3], cell: f32) -> Self {
+    fn new(points: &[Vec3], stride: usize, cell: f32) -> Self {
         let lo = points.iter().fold(Vec3::INFINITY, |a, b| a.min(*b));
         let hi = points.iter().fold(Vec3::NEG_INFINITY, |a, b| a.max(*b));
         let span = ((hi - lo) / cell).floor();
@@ -165,7 +171,7 @@ impl Grid {
             dims,
             cells: vec![Vec::new(); dims[0] * dims[1] * dims[2]],
         };
-        for (i, p) in points.iter().enumerate() {
+        for (i, p) in points.iter().enumerate().step_by(stride) {
             let c = grid.coords(*p);
             let k = grid.index(c);
             grid.cells[k].push(i as u32);
@@ -244,6 +250,42 @@ mod tests {
                 assert!(a.at.distance(b.at) >= SEPARATION * RADIUS_SHARE * diagonal * 0.999);
             }
         }
+    }
+
+    #[test]
+    fn a_large_mesh_is_sampled_and_still_finds_the_bump() {
+        let side = 300;
+        let base: Vec<Vec3> = (0..side * side)
+            .map(|i| {
+                let (x, y) = (i % side, i / side);
+                Vec3::new(
+                    x as f32 / (side - 1) as f32,
+                    y as f32 / (side - 1) as f32,
+                    0.0,
+                )
+            })
+            .collect();
+        let bump = Vec3::new(0.7, 0.3, 0.0);
+        let bumped: Vec<Vec3> = base
+            .iter()
+            .map(|p| {
+                let d = p.distance(bump);
+                *p + Vec3::Z
+                    * if d < 0.15 {
+                        0.2 * (0.15 - d) / 0.15
+                    } else {
+                        0.0
+                    }
+            })
+            .collect();
+        assert!(base.len().div_ceil(MAX_SAMPLES) > 1, "sampled");
+        let (zones, _) = place(&[(&base, Sex::Male), (&bumped, Sex::Male)]);
+        let at = zones[0].at;
+        assert!(
+            Vec3::new(at.x, at.y, 0.0).distance(bump) < 0.05,
+            "{:?}",
+            zones[0]
+        );
     }
 
     #[test]
