@@ -12,6 +12,7 @@
 //! regions); `field.rs` builds the field paths problems name, `convert.rs`
 //! turns the schema's enums into the domain's.
 
+pub mod raw;
 pub mod schema;
 
 mod confine;
@@ -40,7 +41,7 @@ pub(crate) use suggest::closest;
 pub use genome::{DEFAULT_GENOME, MAX_GENES, MAX_LENGTH_CM, parse_genome};
 
 /// The largest TOML file kindred reads.
-pub const MAX_TOML_BYTES: u64 = 16 * 1024 * 1024;
+pub const MAX_TOML_BYTES: u64 = crate::input::MAX_TEXT_BYTES;
 
 /// How a lineage is loaded.
 #[derive(Clone, Debug, Default, PartialEq, Eq)]

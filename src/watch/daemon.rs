@@ -15,11 +15,12 @@ use super::files::{
 use super::graph::Graph;
 use super::status::{Status, log, one_line};
 use super::{RETRY_EVERY, WatchOptions};
-use crate::build::{BuildOptions, BuildReport, build_claimed, mesh_error, model};
+use crate::build::{BuildOptions, BuildReport, build_claimed};
 use crate::claim::Claim;
 use crate::config;
 use crate::error::{Error, Location, Problem};
 use crate::lineage::Lineage;
+use crate::mesh::assets::{mesh_error, model};
 use crate::paths::absolute;
 
 /// One lineage file of the drop folder.
@@ -309,7 +310,7 @@ impl<'a> Daemon<'a> {
     /// scene would be the same. Returns the manifest digest the tree now
     /// shows, if it succeeded.
     fn tree_if_changed(&self, name: &str, report: &BuildReport, last: Option<u64>) -> Option<u64> {
-        let manifest = std::fs::read(self.out.join(name).join(crate::output::MANIFEST))
+        let manifest = std::fs::read(self.out.join(name).join(crate::manifest::MANIFEST))
             .ok()
             .map(|bytes| {
                 use std::hash::Hasher;

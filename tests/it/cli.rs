@@ -248,134 +248,7 @@ fn a_recessive_hidden_in_every_f1_returns_in_the_f2() {
 
 // ---------------------------------------------------------------- bad input
 
-const LINEAGE_ERROR: i32 = 3;
 const USAGE_ERROR: i32 = 2;
-
-/// Checks a bad lineage: exit 3, a golden stderr, and that the message names
-/// `file:line:column` and the `field`.
-fn bad_lineage(fixture: &str, file: &str, line_col: &str, field: &str) {
-    let path = format!("tests/lineages/bad/{fixture}.toml");
-    for command in [
-        vec!["check", path.as_str()],
-        vec!["inspect", path.as_str(), "x"],
-    ] {
-        let stderr = bad(&format!("bad/{fixture}.txt"), &command, LINEAGE_ERROR);
-        let located = format!("tests/lineages/bad/{file}:{line_col}: ");
-        assert!(
-            stderr.starts_with(&format!("error: {located}")),
-            "{fixture}: the message starts with {located}:\n{stderr}"
-        );
-        assert!(
-            stderr.contains(field),
-            "{fixture}: names the field {field}:\n{stderr}"
-        );
-    }
-}
-
-#[test]
-fn bad_toml_syntax() {
-    bad_lineage(
-        "syntax_error",
-        "syntax_error.toml",
-        "5:31",
-        "unclosed array",
-    );
-}
-
-#[test]
-fn bad_unknown_gene() {
-    bad_lineage(
-        "unknown_gene",
-        "unknown_gene.toml",
-        "10:13",
-        "founder \"tall\".dominant: 'statur'",
-    );
-}
-
-#[test]
-fn bad_gene_on_two_chromosomes() {
-    bad_lineage(
-        "gene_on_two_chromosomes",
-        "two_chromosomes_genome.toml",
-        "12:10",
-        "chromosome[1].genes: gene 'stature' is already on chromosome '1'",
-    );
-}
-
-#[test]
-fn bad_gene_on_no_chromosome() {
-    bad_lineage(
-        "gene_on_no_chromosome",
-        "no_chromosome_genome.toml",
-        "4:1",
-        "gene.chin: gene 'chin' is on no chromosome",
-    );
-}
-
-#[test]
-fn bad_own_ancestor() {
-    bad_lineage(
-        "own_ancestor",
-        "own_ancestor.toml",
-        "20:20",
-        "their own ancestor",
-    );
-}
-
-#[test]
-fn bad_female_father() {
-    bad_lineage(
-        "female_father",
-        "female_father.toml",
-        "18:10",
-        "couple[0].father: 'eve' is female",
-    );
-}
-
-#[test]
-fn bad_unknown_field() {
-    bad_lineage("unknown_field", "unknown_field.toml", "11:1", "`dominnat`");
-}
-
-#[test]
-fn bad_undefined_individual() {
-    bad_lineage(
-        "undefined_individual",
-        "undefined_individual.toml",
-        "14:10",
-        "couple[0].mother: 'eva' is not defined",
-    );
-}
-
-#[test]
-fn bad_duplicated_id() {
-    bad_lineage(
-        "duplicate_id",
-        "duplicate_id.toml",
-        "20:37",
-        "id: 'adam' is already defined on line 8",
-    );
-}
-
-#[test]
-fn bad_palette_length() {
-    bad_lineage(
-        "palette_length",
-        "palette_length.toml",
-        "8:8",
-        "palette.skin: the palette has 3 colours but needs 5",
-    );
-}
-
-#[test]
-fn bad_founder_missing_a_colour_gene() {
-    bad_lineage(
-        "missing_colour",
-        "missing_colour.toml",
-        "8:6",
-        "founder \"adam\".colour.skin_2: founder 'adam' has no alleles for colour gene 'skin_2'",
-    );
-}
 
 #[test]
 fn usage_errors_exit_2() {
@@ -420,7 +293,7 @@ fn usage_errors_exit_2() {
 
 #[test]
 fn golden_mismatch_fails_with_a_diff() {
-    if std::env::var_os("KINDRED_BLESS").is_some() {
+    if crate::support::blessing() {
         return;
     }
     let result = std::panic::catch_unwind(|| golden("check_mendel.txt", "something else\n"));

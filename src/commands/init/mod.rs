@@ -150,7 +150,7 @@ pub fn init(options: &InitOptions, out: &mut dyn Write) -> Result<()> {
     }
     out.write_all(report.as_bytes())
         .map_err(|e| Error::io("write", Path::new("<stdout>"), e))?;
-    super::check_with(&files.lineage, &config::LoadOptions::default(), out)
+    super::check(&files.lineage, &config::LoadOptions::default(), out)
 }
 
 /// Where the founders were found.

@@ -338,7 +338,7 @@ fn colour_traits(meshes: &Meshes, founders: &mut [FounderPlan]) -> Vec<TraitPlan
                     .pbr_metallic_roughness
                     .base_color_factor
                     .0;
-                [c[0], c[1], c[2]].map(crate::build::linear_to_srgb)
+                [c[0], c[1], c[2]].map(crate::mesh::colours::linear_to_srgb)
             })
             .collect();
         let luminance = |c: &[u8; 3]| {

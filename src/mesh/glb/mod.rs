@@ -1,0 +1,12 @@
+//! GLB files: reading founders ([`read()`]) and writing individuals
+//! ([`write()`]), with the binary layout every written GLB shares
+//! (`builder.rs`: `Bin`, the one layout of views, accessors and the container).
+
+mod builder;
+mod read;
+mod write;
+
+pub use read::{
+    GlbError, MAX_GLB_BYTES, MAX_PRIMITIVES, MAX_VERTICES, node_extra, read, read_file,
+};
+pub use write::{GlbContent, write};
