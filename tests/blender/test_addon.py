@@ -169,11 +169,13 @@ def test_inspect_and_zone(addon_run):
     parsed = core.parse_inspect(ins["text"])
     assert parsed["genes"] and all(len(g) == 4 for g in parsed["genes"])
     genes = {g[0] for g in parsed["genes"]}
-    assert "nose_width" in genes and "sex" in genes
+    z = ins["zone"]
+    # The driver highlights the first gene with a landmark zone (kindred
+    # init writes one per local gene).
+    assert z.get("gene") in genes and "sex" in genes, (z, genes)
     # Shape alleles are named by their founder of origin in the manifest view.
     view = {r[0]: r for r in ins["view"]}
-    assert view["nose_width"][1] in ("ann", "bob", "cat", "dan")
-    z = ins["zone"]
+    assert view[z["gene"]][1] in ("ann", "bob", "cat", "dan")
     # (Debian's Blender 3.4 runs the system Python 3.11, which has tomllib.)
     assert z["result"] == ["FINISHED"], z
     assert z["n"] > 3 and z["max"] == pytest.approx(1.0), "the landmark vertex itself must weigh 1: %s" % z
