@@ -14,9 +14,11 @@
 
 use rand::Rng;
 
-use super::meiosis::{BitSource, GAMETES_PER_MEIOSIS, Tetrad, meiosis_masks, write_gamete};
+use super::meiosis::{
+    BitSource, GAMETES_PER_MEIOSIS, Tetrad, meiosis_masks, write_gamete, write_gamete_from,
+};
 use super::pedigree::{Pedigree, PersonKind};
-use super::{AlleleTable, Genome, Genotype, Sex};
+use super::{AlleleId, AlleleTable, Genome, Genotype, Sex};
 use crate::seed::rng_for;
 
 /// Redraws of the fecundation allowed for a child of a requested sex before
@@ -98,6 +100,37 @@ impl Conception {
             .map(|k| ((start + k) % 16 / 4, (start + k) % 4))
             .find(|&pair| fits(pair))
             .unwrap_or(self.chosen);
+    }
+
+    /// Runs one meiosis of each parent and picks one sperm and one ovum,
+    /// with no sex requested (it then needs no parent): how populations
+    /// conceive, their parents held in flat storage.
+    pub fn conceive_any<R: Rng + ?Sized>(&mut self, genome: &Genome, rng: &mut R) {
+        let mut bits = BitSource::default();
+        meiosis_masks(genome, rng, &mut bits, &mut self.sperm);
+        meiosis_masks(genome, rng, &mut bits, &mut self.ova);
+        let k = bits.take(rng, 4) as usize;
+        self.chosen = (k >> 2, k & 3);
+    }
+
+    /// Writes the child of the last conception into flat storage: `alleles`
+    /// as a [`Genotype`]'s (`[paternal | maternal]`, one per gene each) and
+    /// `origins` one mask per chromosome each. Parents are given as their
+    /// `[paternal | maternal]` allele slices.
+    pub fn write_child(
+        &self,
+        genome: &Genome,
+        (father, mother): (&[AlleleId], &[AlleleId]),
+        alleles: &mut [AlleleId],
+        origins: &mut [u64],
+    ) {
+        let genes = genome.len();
+        let (sperm, ovum) = alleles.split_at_mut(genes);
+        write_gamete_from(genome, father.split_at(genes), self.sperm(), sperm);
+        write_gamete_from(genome, mother.split_at(genes), self.ovum(), ovum);
+        for (o, mask) in origins.iter_mut().zip(self.sperm().chain(self.ovum())) {
+            *o = mask;
+        }
     }
 
     /// The chosen sperm's mask on each chromosome.

@@ -116,7 +116,17 @@ pub fn write_gamete(
     masks: impl Iterator<Item = u64>,
     out: &mut [AlleleId],
 ) {
-    let (paternal, maternal) = (parent.paternal(), parent.maternal());
+    write_gamete_from(genome, (parent.paternal(), parent.maternal()), masks, out);
+}
+
+/// [`write_gamete`] from a parent's paternal and maternal alleles as slices
+/// (the populations' flat storage).
+pub fn write_gamete_from(
+    genome: &Genome,
+    (paternal, maternal): (&[AlleleId], &[AlleleId]),
+    masks: impl Iterator<Item = u64>,
+    out: &mut [AlleleId],
+) {
     for (chromosome, mask) in genome.chromosomes.iter().zip(masks) {
         let genes = chromosome.genes.clone();
         let (p, m, o) = (
@@ -219,8 +229,9 @@ fn low_bits(n: usize) -> u64 {
     if n >= 64 { u64::MAX } else { (1u64 << n) - 1 }
 }
 
-/// Knuth's multiplication method; means here are small (`2L`, L <= 10 Morgans).
-fn poisson<R: Rng + ?Sized>(rng: &mut R, mean: f64) -> u32 {
+/// Knuth's multiplication method; means here are small (`2L`, L <= 10
+/// Morgans; children per couple).
+pub(crate) fn poisson<R: Rng + ?Sized>(rng: &mut R, mean: f64) -> u32 {
     if mean <= 0.0 {
         return 0;
     }
@@ -240,7 +251,7 @@ fn poisson<R: Rng + ?Sized>(rng: &mut R, mean: f64) -> u32 {
 /// series converges to well below an ulp for `|y| <= 2^-10`, and squaring
 /// back `k` times costs about `2^k` ulps: far below what a comparison with
 /// uniform draws can notice.
-fn portable_exp(x: f64) -> f64 {
+pub(crate) fn portable_exp(x: f64) -> f64 {
     let mut y = x;
     let mut halvings = 0;
     while y.abs() > 1.0 / 1024.0 && halvings < 64 {

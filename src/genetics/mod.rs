@@ -9,6 +9,7 @@ pub mod family;
 pub mod genome;
 pub mod meiosis;
 pub mod pedigree;
+pub mod population;
 
 pub use alleles::{Allele, AlleleId, AlleleKind, AlleleTable, DominanceMode};
 pub use genome::{
@@ -84,6 +85,25 @@ impl Genotype {
             alleles: sperm.alleles.iter().chain(ovum.alleles).copied().collect(),
             origins: sperm.origins.iter().chain(ovum.origins).copied().collect(),
         }
+    }
+
+    /// A genotype from flat storage: `[paternal | maternal]` alleles and
+    /// `[paternal | maternal]` origin masks (a population's cohort).
+    pub fn from_parts(alleles: &[AlleleId], origins: &[u64]) -> Self {
+        Genotype {
+            alleles: alleles.into(),
+            origins: origins.into(),
+        }
+    }
+
+    /// The alleles as stored, `[paternal | maternal]`.
+    pub fn alleles(&self) -> &[AlleleId] {
+        &self.alleles
+    }
+
+    /// The origin masks as stored, `[paternal | maternal]`.
+    pub fn origins(&self) -> &[u64] {
+        &self.origins
     }
 
     /// A genotype of the genome's shape with every allele 0, to be written.

@@ -10,6 +10,7 @@ mod kill;
 mod mesh;
 mod ownership;
 mod perf;
+mod population;
 mod run;
 mod support;
 mod surface;
