@@ -134,7 +134,32 @@ def load_manifest(path):
         msg = getattr(e, "msg", str(e))
         raise KindredError("%s: invalid JSON at line %s column %s: %s" % (path, lineno, colno, msg))
     validate_manifest(path, data)
-    return data
+    return expressed_only(data)
+
+
+def expressed_only(m):
+    """Keeps the individuals with a mesh (`[output] express` leaves the
+    others at `"mesh": null`), the couples of two of them and their expressed
+    children; when some are left out, each generation's row is closed up in
+    its layout order, so a sample of a population sits side by side."""
+    inds = m["individuals"]
+    kept = [i for i in inds if i.get("mesh")]
+    if len(kept) == len(inds):
+        return m
+    if not kept:
+        raise KindredError("the manifest expresses no individual (every mesh is null)")
+    ids = {i["id"] for i in kept}
+    rows = {}
+    for ind in sorted(kept, key=lambda i: (i["generation"], i["layout"][0])):
+        x = rows.get(ind["generation"], 0)
+        rows[ind["generation"]] = x + 1
+        ind["layout"] = [float(x), ind["layout"][1]]
+    couples = []
+    for c in m.get("couples", []):
+        if c["father"] in ids and c["mother"] in ids:
+            couples.append(dict(c, children=[x for x in c.get("children", []) if x in ids]))
+    m = dict(m, individuals=kept, couples=couples)
+    return m
 
 
 def validate_manifest(path, m):
@@ -174,8 +199,10 @@ def validate_manifest(path, m):
                 bad(f + "." + k, "missing (use null for none)")
             if ind[k] is not None and (not isinstance(ind[k], str) or not ind[k]):
                 bad(f + "." + k, "expected an id or null")
-        if not isinstance(ind.get("mesh"), str) or not ind.get("mesh"):
-            bad(f + ".mesh", "expected a relative path to a GLB")
+        if "mesh" not in ind:
+            bad(f + ".mesh", "missing (null when not expressed)")
+        if ind.get("mesh") is not None and (not isinstance(ind.get("mesh"), str) or not ind.get("mesh")):
+            bad(f + ".mesh", "expected a relative path to a GLB, or null (not expressed)")
         lay = ind.get("layout")
         if not (isinstance(lay, list) and len(lay) == 2 and all(_is_num(v) for v in lay)):
             bad(f + ".layout", "expected [x, y] numbers, found %r" % (lay,))

@@ -114,6 +114,7 @@ pub fn build_claimed(
     let bar = progress_bar(options.progress, jobs.len() as u64);
     let results: Vec<Result<bool>> = pool.install(|| {
         jobs.par_iter()
+            .filter(|job| lineage.is_expressed(job.person))
             .map_init(
                 || (Vec::new(), Vec::new(), Vec::new()),
                 |(pos, nor, bytes), job| {
@@ -137,18 +138,23 @@ pub fn build_claimed(
         b.finish_and_clear();
     }
     let mut reused = 0;
+    let expressed = results.len();
     for r in results {
         reused += usize::from(r?);
     }
 
     write_manifest(lineage, &family, &jobs, &positions, &staging)?;
-    let state = fingerprint::state(jobs.iter().map(|j| (j.id, j.fingerprint)));
+    let state = fingerprint::state(
+        jobs.iter()
+            .filter(|j| lineage.is_expressed(j.person))
+            .map(|j| (j.id, j.fingerprint)),
+    );
     staging.write(STATE, &state)?;
     staging.commit()?;
     Ok(BuildReport {
         lineage: lineage.name.clone(),
         individuals: jobs.len(),
-        written: jobs.len() - reused,
+        written: expressed - reused,
         reused,
         seconds: started.elapsed().as_secs_f64(),
         warnings: Vec::new(),
@@ -294,7 +300,8 @@ fn write_manifest(
             founder: pedigree.is_founder(p),
             father: father.map(str::to_string),
             mother: mother.map(str::to_string),
-            mesh: mesh_path(job.id),
+            population: lineage.population_of(p).map(str::to_string),
+            mesh: lineage.is_expressed(p).then(|| mesh_path(job.id)),
             layout: layout[p],
             genotype: genotype_json(lineage, &family.genotypes[p]),
             phenotype: phenotype_json(lineage, &express(lineage, &family.genotypes[p])),

@@ -31,6 +31,8 @@ pub mod manifest;
 pub mod mesh;
 pub mod output;
 pub mod paths;
+pub mod populate;
+pub mod report;
 pub mod seed;
 pub mod watch;
 

@@ -10,6 +10,7 @@ use std::path::PathBuf;
 use crate::error::{Location, Problem};
 use crate::genetics::family::{Family, breed};
 use crate::genetics::pedigree::Pedigree;
+use crate::genetics::population::World;
 use crate::genetics::{AlleleTable, DominanceMode, GeneIndex, Genome};
 
 /// `meioses_per_parent` when not written (no longer used by breeding).
@@ -128,6 +129,42 @@ pub struct MeshSettings {
     pub male_average: Option<FileRef>,
 }
 
+/// Whom `[output] express` gives a mesh (hand-written persons always get one).
+#[derive(Clone, Debug, PartialEq)]
+pub enum Express {
+    /// Everyone (the default).
+    All,
+    /// Each population's last generation.
+    Last,
+    /// These generations of every population.
+    Generations(Vec<u32>),
+    /// A seeded sample of this many per population, of one generation
+    /// (`None`: each population's last).
+    Sample {
+        /// Persons per population.
+        per_population: u32,
+        /// The generation sampled.
+        generation: Option<u32>,
+    },
+}
+
+/// A lineage's populations: the simulation's plan and where each simulated
+/// person belongs.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Populations {
+    /// Populations and migrations.
+    pub world: World,
+    /// Whom to express.
+    pub express: Express,
+    /// Each person's population (listed founders and simulated persons);
+    /// empty when not simulated (`LoadOptions::plan_only`).
+    pub population_of: Vec<Option<usize>>,
+    /// Whether each person gets a mesh; empty when not simulated.
+    pub expressed: Vec<bool>,
+    /// Persons written by hand (they come first in the pedigree).
+    pub hand_written: usize,
+}
+
 /// A validated lineage.
 #[derive(Clone, Debug)]
 pub struct Lineage {
@@ -158,12 +195,29 @@ pub struct Lineage {
     pub warnings: Vec<Problem>,
     /// The files read to build it besides the lineage file (genome, regions).
     pub sources: Vec<PathBuf>,
+    /// `[[population]]`s, if any (their persons are in the pedigree).
+    pub populations: Option<Populations>,
 }
 
 impl Lineage {
     /// Breeds everyone: the genotype and sex of each person.
     pub fn breed(&self) -> Family {
         breed(&self.genome, &self.alleles, &self.pedigree, self.seed)
+    }
+
+    /// Whether a person gets a mesh (`[output] express`).
+    pub fn is_expressed(&self, person: usize) -> bool {
+        self.populations
+            .as_ref()
+            .and_then(|p| p.expressed.get(person).copied())
+            .unwrap_or(true)
+    }
+
+    /// The name of a person's population, if any.
+    pub fn population_of(&self, person: usize) -> Option<&str> {
+        let p = self.populations.as_ref()?;
+        let index = (*p.population_of.get(person)?)?;
+        Some(p.world.populations[index].name.as_str())
     }
 
     /// Index of a person by id.

@@ -42,6 +42,7 @@ impl Confinement {
         config::LoadOptions {
             root: None,
             allow_outside: self.allow_outside,
+            plan_only: false,
         }
     }
 }
@@ -97,6 +98,17 @@ enum Command {
     Check {
         /// The lineage TOML.
         lineage: PathBuf,
+        #[command(flatten)]
+        confinement: Confinement,
+    },
+    /// Simulate a lineage's populations and write their summary (allele
+    /// frequencies, ancestry, colour classes per generation) as JSON and SVG.
+    Report {
+        /// The lineage TOML (with [[population]] tables).
+        lineage: PathBuf,
+        /// The folder to write population-summary.json and .svg into.
+        #[arg(long)]
+        out: PathBuf,
         #[command(flatten)]
         confinement: Confinement,
     },
@@ -218,6 +230,11 @@ fn run_cli() -> ExitCode {
             lineage,
             confinement,
         } => commands::check(&lineage, &confinement.load_options(), &mut out),
+        Command::Report {
+            lineage,
+            out: folder,
+            confinement,
+        } => commands::report(&lineage, &confinement.load_options(), &folder, &mut out),
         Command::Cross {
             lineage,
             father,

@@ -62,8 +62,13 @@ pub struct Individual {
     pub father: Option<String>,
     /// The mother's id (`null` for a founder).
     pub mother: Option<String>,
-    /// The GLB, relative to the output folder ([`mesh_path`]).
-    pub mesh: String,
+    /// The population of a simulated person or of a population's listed
+    /// founder (absent for everyone else).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub population: Option<String>,
+    /// The GLB, relative to the output folder ([`mesh_path`]); `null` for
+    /// a person `[output] express` leaves without a mesh.
+    pub mesh: Option<String>,
     /// `[x, y]` in the family tree ([`crate::layout`]).
     pub layout: [f64; 2],
     /// Gene → `"paternal/maternal"` allele names ([`crate::describe::genotype_json`]).

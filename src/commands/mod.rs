@@ -6,9 +6,11 @@
 mod check;
 mod cross;
 mod inspect;
+mod report;
 mod run;
 
 pub use check::check;
 pub use cross::{CrossOptions, MAX_COUNT, cross};
 pub use inspect::inspect;
+pub use report::{SUMMARY_JSON, SUMMARY_SVG, report};
 pub use run::{default_out, run, run_lineage};

@@ -41,6 +41,7 @@ impl Validator<'_> {
                                 root: self.root.clone(),
                                 problems: Vec::new(),
                                 read: Vec::new(),
+                                plan_only: self.plan_only,
                             };
                             sub.regions(&parsed.region, genome, &mut regions, Some(&self.source));
                             self.problems.extend(sub.problems);

@@ -24,6 +24,7 @@ mod genome;
 mod lines;
 mod mesh;
 mod pedigree;
+mod population;
 mod source;
 mod suggest;
 
@@ -53,6 +54,10 @@ pub struct LoadOptions {
     /// Allow absolute paths, `..` and symlinks that lead out of `root`
     /// (`--allow-outside`).
     pub allow_outside: bool,
+    /// Check the populations but do not simulate them into the pedigree
+    /// (`kindred report` simulates them itself, keeping only summaries, so
+    /// it is not bound by the individuals limit).
+    pub plan_only: bool,
 }
 
 /// Loads and validates a lineage file and the files it names, with every
@@ -88,6 +93,7 @@ pub fn load_str_with(path: &Path, text: &str, options: &LoadOptions) -> Result<L
         root,
         problems: Vec::new(),
         read: Vec::new(),
+        plan_only: options.plan_only,
     };
     let lineage = v.lineage(file);
     let mut problems = v.problems;
@@ -107,6 +113,8 @@ struct Validator<'a> {
     problems: Vec<Problem>,
     /// Files read besides the lineage file (genome, regions).
     read: Vec<PathBuf>,
+    /// See [`LoadOptions::plan_only`].
+    plan_only: bool,
 }
 
 impl Validator<'_> {
@@ -125,6 +133,13 @@ impl Validator<'_> {
         let mut genome = self.genome(header)?;
         self.palettes(&file, &mut genome);
         let ids = self.ids(&file)?;
+        let declares_populations =
+            !(file.population.is_empty() && file.migration.is_empty() && file.output.is_none());
+        let plan = if declares_populations {
+            Some(self.world(&file, &genome, &ids)?)
+        } else {
+            None
+        };
 
         let drafts: Vec<FounderDraft> = file
             .founder
@@ -152,6 +167,12 @@ impl Validator<'_> {
         let mut warnings = self.warnings(&genome, &mesh, &meshes);
         let pedigree = pedigree?;
         warnings.extend(self.carrier_warnings(&genome, &alleles, &dominance, &pedigree));
+        let (pedigree, populations) = match plan {
+            None => (pedigree, None),
+            Some(plan) => self.populate(pedigree, &genome, &alleles, plan, seed.max(0) as u64)?,
+        };
+        let mut meshes = meshes;
+        meshes.resize(pedigree.persons.len(), None);
         Some(Lineage {
             name,
             seed: seed.max(0) as u64,
@@ -165,6 +186,7 @@ impl Validator<'_> {
             mesh,
             warnings,
             sources: std::mem::take(&mut self.read),
+            populations,
         })
     }
 

@@ -39,6 +39,14 @@ pub struct LineageFile {
     /// `[[couple]]`.
     #[serde(default)]
     pub couple: Vec<Spanned<Couple>>,
+    /// `[[population]]`: populations simulated over generations.
+    #[serde(default)]
+    pub population: Vec<Spanned<PopulationDef>>,
+    /// `[[migration]]`: migration routes between populations.
+    #[serde(default)]
+    pub migration: Vec<Spanned<MigrationDef>>,
+    /// `[output]`: what the output folder holds.
+    pub output: Option<Spanned<OutputDef>>,
 }
 
 /// `[lineage]`.
@@ -305,4 +313,145 @@ pub struct TraitDef {
     pub palette: Spanned<Vec<Spanned<String>>>,
     /// Materials it colours (default: the trait's name).
     pub materials: Option<Vec<String>>,
+}
+
+/// `[[population]]`.
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct PopulationDef {
+    /// Unique name: the prefix of its persons' ids.
+    pub name: Name,
+    /// Generation 0: listed ids, or `{ pool = [ids], count = N }`.
+    pub founders: Spanned<FoundersDef>,
+    /// Births in generation 1 (and every generation without `growth`).
+    pub size: Spanned<i64>,
+    /// Relative growth of the size per generation (default 0).
+    pub growth: Option<Spanned<f64>>,
+    /// Generations bred after the founders.
+    pub generations: Spanned<i64>,
+    /// `"random"` (default) or `{ assortative = "<trait>", strength = s }`.
+    pub mating: Option<Spanned<MatingDef>>,
+    /// `"fill"` (default), `{ fixed = k }` or `{ poisson = mean }`.
+    pub children: Option<Spanned<ChildrenDef>>,
+    /// Hand-written persons joining the adults of a generation.
+    #[serde(default)]
+    pub join: Vec<Spanned<JoinDef>>,
+}
+
+/// A population's founders. (Untagged: inner values carry no spans; the
+/// problems point at the whole `founders` value.)
+#[derive(Debug, Deserialize)]
+#[serde(untagged)]
+pub enum FoundersDef {
+    /// These hand-written persons.
+    Listed(Vec<String>),
+    /// Copies drawn with replacement.
+    Pool(PoolDef),
+}
+
+/// `founders = { pool = [...], count = N }`.
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct PoolDef {
+    /// Hand-written persons drawn from.
+    pub pool: Vec<String>,
+    /// How many are drawn.
+    pub count: i64,
+}
+
+/// How couples form.
+#[derive(Debug, Deserialize)]
+#[serde(untagged)]
+pub enum MatingDef {
+    /// `"random"`.
+    Named(String),
+    /// `{ assortative = "skin", strength = 0.8 }`.
+    Assortative(AssortativeDef),
+}
+
+/// `{ assortative = "<colour trait>", strength = s }`.
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct AssortativeDef {
+    /// The colour trait ranked by.
+    pub assortative: String,
+    /// 0 ..= 1 (default 1).
+    pub strength: Option<f64>,
+}
+
+/// Children per couple.
+#[derive(Debug, Deserialize)]
+#[serde(untagged)]
+pub enum ChildrenDef {
+    /// `"fill"`.
+    Named(String),
+    /// `{ fixed = k }` or `{ poisson = mean }`.
+    Counted(ChildrenCount),
+}
+
+/// `{ fixed = k }` or `{ poisson = mean }`.
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct ChildrenCount {
+    /// Exactly this many per couple.
+    pub fixed: Option<i64>,
+    /// Poisson with this mean per couple.
+    pub poisson: Option<f64>,
+}
+
+/// `join = [{ id = "...", generation = g }]`.
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct JoinDef {
+    /// A hand-written person.
+    pub id: Name,
+    /// The generation whose adults they join.
+    pub generation: Spanned<i64>,
+}
+
+/// `[[migration]]`.
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct MigrationDef {
+    /// Source population.
+    pub from: Name,
+    /// Destination population.
+    pub to: Name,
+    /// Probability per generation that a member of `from` moves to `to`.
+    pub rate: Spanned<f64>,
+    /// First generation whose adults migrate (default 0).
+    pub start: Option<Spanned<i64>>,
+    /// The same rate from `to` to `from` too (default false).
+    #[serde(default)]
+    pub both_ways: bool,
+}
+
+/// `[output]`.
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct OutputDef {
+    /// Whom to express as meshes (default `"all"`).
+    pub express: Option<Spanned<ExpressDef>>,
+}
+
+/// `express = "all" | "last" | [generations] | { sample = N }`.
+#[derive(Debug, Deserialize)]
+#[serde(untagged)]
+pub enum ExpressDef {
+    /// `"all"` or `"last"`.
+    Named(String),
+    /// These generations of every population.
+    Generations(Vec<i64>),
+    /// A seeded sample per population.
+    Sample(SampleDef),
+}
+
+/// `{ sample = N, generation = g }`.
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct SampleDef {
+    /// Persons per population.
+    pub sample: i64,
+    /// Of this generation (default: each population's last).
+    pub generation: Option<i64>,
 }

@@ -181,7 +181,8 @@ pub fn breed(genome: &Genome, alleles: &AlleleTable, pedigree: &Pedigree, seed: 
     for &p in &pedigree.order {
         let person = &pedigree.persons[p];
         let genotype = match (&person.kind, pedigree.parents[p]) {
-            (PersonKind::Founder { genotype, .. }, _) => genotype.clone(),
+            (PersonKind::Founder { genotype, .. }, _)
+            | (PersonKind::Simulated { genotype, .. }, _) => genotype.clone(),
             (PersonKind::Child { .. }, Some(c)) => {
                 let couple = &pedigree.couples[c];
                 let parent = |i: usize| {

@@ -21,6 +21,17 @@ pub enum PersonKind {
         /// Sex asked for in the lineage, if any.
         sex: Option<Sex>,
     },
+    /// A person simulated in a population ([`super::population`]): genotype
+    /// and generation given by the simulation; parents, when born there, in
+    /// a couple like any child's.
+    Simulated {
+        /// Sex from the simulated genotype.
+        sex: Sex,
+        /// The simulated genotype.
+        genotype: Genotype,
+        /// Generation in its population.
+        generation: u32,
+    },
 }
 
 /// One person of the lineage.
@@ -164,7 +175,7 @@ impl Pedigree {
     pub fn founder_sex(&self, person: usize) -> Option<Sex> {
         match self.persons[person].kind {
             PersonKind::Founder { sex, .. } => Some(sex),
-            PersonKind::Child { .. } => None,
+            PersonKind::Child { .. } | PersonKind::Simulated { .. } => None,
         }
     }
 
@@ -181,7 +192,7 @@ fn required_sexes(
     errors: &mut Vec<PedigreeError>,
 ) -> Vec<Option<Sex>> {
     let declared = |p: usize| match persons[p].kind {
-        PersonKind::Founder { sex, .. } => Some(sex),
+        PersonKind::Founder { sex, .. } | PersonKind::Simulated { sex, .. } => Some(sex),
         PersonKind::Child { sex } => sex,
     };
     let mut role: Vec<Option<Sex>> = vec![None; persons.len()];
@@ -213,7 +224,7 @@ fn required_sexes(
     }
     (0..persons.len())
         .map(|p| match persons[p].kind {
-            PersonKind::Founder { .. } => None,
+            PersonKind::Founder { .. } | PersonKind::Simulated { .. } => None,
             PersonKind::Child { sex } => sex.or(role[p]),
         })
         .collect()
@@ -305,10 +316,16 @@ fn generations(
     for _ in 0..=n.min(64) {
         let mut changed = false;
         for &p in order {
-            let g = match parents[p] {
-                Some(c) => 1 + generation[couples[c].father].max(generation[couples[c].mother]),
-                None if outsider[p] => spouses[p].iter().map(|&s| generation[s]).max().unwrap_or(0),
-                None => 0,
+            let g = match (&persons[p].kind, parents[p]) {
+                // A population's generation is its own count, whoever joined.
+                (PersonKind::Simulated { generation, .. }, _) => *generation,
+                (_, Some(c)) => {
+                    1 + generation[couples[c].father].max(generation[couples[c].mother])
+                }
+                (_, None) if outsider[p] => {
+                    spouses[p].iter().map(|&s| generation[s]).max().unwrap_or(0)
+                }
+                (_, None) => 0,
             };
             if g != generation[p] {
                 generation[p] = g;

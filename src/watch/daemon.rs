@@ -193,6 +193,7 @@ impl<'a> Daemon<'a> {
         let confined = config::LoadOptions {
             root: Some(self.options.drop_dir.clone()),
             allow_outside: false,
+            plan_only: false,
         };
         let loaded = config::load_with(&display, &confined);
         let mut deps: BTreeSet<PathBuf> = BTreeSet::from([file.to_path_buf()]);

@@ -71,6 +71,7 @@ pub(crate) fn the_drop_folder_is_the_root_when_given() {
     let in_drop = kindred::config::LoadOptions {
         root: Some(drop.clone()),
         allow_outside: false,
+        ..Default::default()
     };
     load(&path, &in_drop).expect("inside the drop folder");
     std::fs::write(&path, good.replace("meshes/", "../../")).expect("write");
