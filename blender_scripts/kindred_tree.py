@@ -149,11 +149,16 @@ def expressed_only(m):
     if not kept:
         raise KindredError("the manifest expresses no individual (every mesh is null)")
     ids = {i["id"] for i in kept}
+    # Rows close up too: the k-th generation kept takes the k-th row's height.
+    row_y = sorted({float(i["layout"][1]) for i in inds})
+    gens = sorted({i["generation"] for i in kept})
     rows = {}
     for ind in sorted(kept, key=lambda i: (i["generation"], i["layout"][0])):
         x = rows.get(ind["generation"], 0)
         rows[ind["generation"]] = x + 1
-        ind["layout"] = [float(x), ind["layout"][1]]
+        k = gens.index(ind["generation"])
+        y = row_y[k] if k < len(row_y) else float(ind["layout"][1])
+        ind["layout"] = [float(x), y]
     couples = []
     for c in m.get("couples", []):
         if c["father"] in ids and c["mother"] in ids:

@@ -11,6 +11,7 @@ mod mesh;
 mod ownership;
 mod perf;
 mod population;
+mod population_lineage;
 mod run;
 mod support;
 mod surface;
