@@ -103,7 +103,8 @@ impl Validator<'_> {
         };
         self.check_rates(&world, &file.migration);
         let bound = upper_bound(&world);
-        if bound + ids.spans.len() as u64 > MAX_INDIVIDUALS as u64 {
+        // `kindred report` keeps summaries only: no pedigree to bound.
+        if !self.plan_only && bound + ids.spans.len() as u64 > MAX_INDIVIDUALS as u64 {
             self.report(
                 file.population.first().map_or(0..0, |p| p.span()),
                 "population",

@@ -13,8 +13,8 @@
 //!
 //! Every draw comes from a stream named by the population, the generation
 //! and what is drawn (`["population", name, t, "pair"]`), and each child's
-//! conception from the stream of its generation set to its index
-//! (ChaCha's stream number), so adding a generation, or a population that
+//! conception from the stream of its generation set to its block of 64
+//! children (ChaCha's stream number), so adding a generation, or a population that
 //! sends no migrants, changes no one already simulated, and the result does
 //! not depend on the number of threads.
 
@@ -281,6 +281,10 @@ pub(crate) fn stream(seed: u64, population: &str, generation: u32, what: &str) -
     KindredRng::seed_from_u64(stream_key(seed, population, generation, what))
 }
 
+/// Children conceived from one stream: ChaCha makes 256 bytes at a time and
+/// a child needs about 32, so a stream per child would waste most of it.
+const BLOCK: usize = 64;
+
 /// An adult at mating time: who they are and where their genes are held.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub(crate) struct Adult {
@@ -440,28 +444,38 @@ fn breed(
     cohort.ancestry = vec![0.0; n * k];
     let mut couple_of = vec![0u32; n];
     let key = stream_key(seed, &population.name, t1, "child");
+    let couple_list = parents_of.as_deref();
     cohort
         .alleles
-        .par_chunks_mut(2 * genes)
-        .zip(cohort.origins.par_chunks_mut(2 * chromosomes))
-        .zip(cohort.ancestry.par_chunks_mut(k))
-        .zip(couple_of.par_iter_mut())
+        .par_chunks_mut(2 * genes * BLOCK)
+        .zip(cohort.origins.par_chunks_mut(2 * chromosomes * BLOCK))
+        .zip(cohort.ancestry.par_chunks_mut(k * BLOCK))
+        .zip(couple_of.par_chunks_mut(BLOCK))
         .enumerate()
         .for_each_init(
             || Conception::new(genome),
-            |scratch, (i, (((alleles, origins), ancestry), couple))| {
+            |scratch, (b, (((alleles, origins), ancestry), couple))| {
+                // One stream per block of children, its number the block's:
+                // a child's draws depend on its index, never on threads.
                 let mut rng = KindredRng::seed_from_u64(key);
-                rng.set_stream(i as u64);
-                *couple = match &parents_of {
-                    Some(list) => list[i],
-                    None => rng.random_range(0..couples.len() as u32),
-                };
-                let (father, mother) = couples[*couple as usize];
-                scratch.conceive_any(genome, &mut rng);
-                let parents = (now.alleles(father.at), now.alleles(mother.at));
-                scratch.write_child(genome, parents, alleles, origins);
-                for (j, a) in ancestry.iter_mut().enumerate() {
-                    *a = (now.ancestry(father.at, j) + now.ancestry(mother.at, j)) / 2.0;
+                rng.set_stream(b as u64);
+                let members = alleles
+                    .chunks_mut(2 * genes)
+                    .zip(origins.chunks_mut(2 * chromosomes))
+                    .zip(ancestry.chunks_mut(k))
+                    .zip(couple.iter_mut());
+                for (j, (((alleles, origins), ancestry), couple)) in members.enumerate() {
+                    *couple = match couple_list {
+                        Some(list) => list[b * BLOCK + j],
+                        None => rng.random_range(0..couples.len() as u32),
+                    };
+                    let (father, mother) = couples[*couple as usize];
+                    scratch.conceive_any(genome, &mut rng);
+                    let parents = (now.alleles(father.at), now.alleles(mother.at));
+                    scratch.write_child(genome, parents, alleles, origins);
+                    for (c, a) in ancestry.iter_mut().enumerate() {
+                        *a = (now.ancestry(father.at, c) + now.ancestry(mother.at, c)) / 2.0;
+                    }
                 }
             },
         );
