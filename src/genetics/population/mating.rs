@@ -2,7 +2,7 @@
 //! children each couple has.
 //!
 //! Each step draws from its own stream named by the population, the
-//! generation and the step (see [`super::stream`]), in the order of the
+//! generation and the step (see `population::stream`), in the order of the
 //! population's members, so a population's draws do not depend on any other
 //! population unless migrants link them.
 

@@ -3,9 +3,9 @@
 //! hand-written family.
 //!
 //! A run goes generation by generation. At generation `t` each population's
-//! members may emigrate ([`mating::migrants`]), the adults present (those who
+//! members may emigrate (`mating::adults`), the adults present (those who
 //! stayed, the immigrants, hand-written persons joining) pair into random
-//! monogamous couples of opposite sex ([`mating::pair`]), and the couples'
+//! monogamous couples of opposite sex (`mating::pair`), and the couples'
 //! children form the population's generation `t + 1`. Only the generation
 //! being bred and the one breeding are held: memory grows with a
 //! generation's size, not with everyone who ever lived; the caller sees each
