@@ -323,3 +323,28 @@ def test_default_couple_portrait():
     assert kt.default_couple(m)["father"] == "d"  # then the most children
     m["couples"] = [m["couples"][2]]
     assert kt.default_couple(m) is None
+
+
+def test_unexpressed_individuals_are_left_out_and_rows_closed_up():
+    """`[output] express` leaves some individuals at "mesh": null: the script
+    keeps the others, the couples of two kept ones (with their kept
+    children), and closes up each row in layout order and the rows in
+    generation order."""
+    kt = _script()
+
+    def ind(i, g, x, mesh=True):
+        return {"id": i, "generation": g, "layout": [x, float(g)],
+                "mesh": "individuals/%s.glb" % i if mesh else None}
+    m = {"individuals": [ind("f", 0, 0.0), ind("m", 0, 1.0), ind("a", 1, 0.0, False),
+                         ind("b", 1, 1.0, False), ind("c", 2, 5.0), ind("d", 2, 2.0)],
+         "couples": [{"father": "f", "mother": "m", "children": ["a", "b"]},
+                     {"father": "a", "mother": "b", "children": ["c", "d"]}]}
+    kept = kt.expressed_only(m)
+    assert [i["id"] for i in kept["individuals"]] == ["f", "m", "c", "d"]
+    lay = {i["id"]: i["layout"] for i in kept["individuals"]}
+    assert lay == {"f": [0.0, 0.0], "m": [1.0, 0.0], "d": [0.0, 1.0], "c": [1.0, 1.0]}
+    assert kept["couples"] == [{"father": "f", "mother": "m", "children": []}]
+    full = {"individuals": [ind("f", 0, 0.0)], "couples": []}
+    assert kt.expressed_only(full) is full
+    with pytest.raises(kt.KindredError):
+        kt.expressed_only({"individuals": [ind("a", 0, 0.0, False)], "couples": []})
