@@ -300,3 +300,38 @@ fn the_example_run_keeps_everyone_in_the_manifest_and_meshes_the_sample() {
             > 500
     );
 }
+
+/// The share of generation-1 couples whose father and mother have the same
+/// skin_1 genotype, with `mating` in a population of AA and aa founders.
+fn like_with_like(mating: &str) -> f64 {
+    let l = load(&text(&format!(
+        r#"
+[[population]]
+name = "mixed"
+founders = {{ pool = ["nm", "nf", "sm", "sf"], count = 400 }}
+size = 400
+generations = 1
+{mating}
+"#
+    )));
+    let family = l.breed();
+    let skin = l.genome.gene("skin_1").expect("skin_1");
+    let couples = &l.pedigree.couples;
+    assert!(couples.len() > 150, "{} couples", couples.len());
+    let same = couples
+        .iter()
+        .filter(|c| family.genotypes[c.father].pair(skin) == family.genotypes[c.mother].pair(skin))
+        .count();
+    same as f64 / couples.len() as f64
+}
+
+#[test]
+fn assortative_mating_pairs_like_with_like() {
+    // Random couples of a pool about half AA, half aa match about half the
+    // time; ranked by skin class (strength 1), all but those at the border
+    // between the classes (the sexes' counts differ there) match.
+    let random = like_with_like("");
+    let assortative = like_with_like("mating = { assortative = \"skin\", strength = 1.0 }");
+    assert!((0.3..0.7).contains(&random), "random: {random}");
+    assert!(assortative > 0.9, "assortative: {assortative}");
+}
