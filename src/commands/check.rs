@@ -30,6 +30,32 @@ pub fn check(path: &Path, load: &config::LoadOptions, out: &mut dyn Write) -> Re
             crate::genetics::CrossoverModel::Map => "map",
         },
     );
+    if let Some(plan) = &lineage.populations {
+        let people = |p: usize| plan.population_of.iter().filter(|&&q| q == Some(p)).count();
+        let listed: Vec<String> = plan
+            .world
+            .populations
+            .iter()
+            .enumerate()
+            .map(|(i, p)| {
+                format!(
+                    "{} ({} persons, {} generations)",
+                    p.name,
+                    people(i),
+                    p.generations
+                )
+            })
+            .collect();
+        let expressed = (0..pedigree.persons.len())
+            .filter(|&p| lineage.is_expressed(p))
+            .count();
+        text.push_str(&format!(
+            "populations: {}; {} migration routes; {expressed} of {} individuals expressed as meshes\n",
+            listed.join(", "),
+            plan.world.migrations.len(),
+            pedigree.persons.len()
+        ));
+    }
     for w in &lineage.warnings {
         text.push_str(&format!("warning: {w}\n"));
     }

@@ -455,3 +455,31 @@ pub struct SampleDef {
     /// Of this generation (default: each population's last).
     pub generation: Option<i64>,
 }
+
+/// What may be written where serde's message for an untagged enum (a value
+/// of several shapes) names only the Rust type: `None` for other messages.
+pub fn untagged_shapes(message: &str) -> Option<&'static str> {
+    let shapes = [
+        (
+            "FoundersDef",
+            "founders = [\"id\", ...] or founders = { pool = [\"id\", ...], count = N }",
+        ),
+        (
+            "MatingDef",
+            "mating = \"random\" or mating = { assortative = \"<colour trait>\", strength = 0.8 }",
+        ),
+        (
+            "ChildrenDef",
+            "children = \"fill\", children = { fixed = K } or children = { poisson = MEAN }",
+        ),
+        (
+            "ExpressDef",
+            "express = \"all\", \"last\", a list of generations [0, 5] or { sample = N, generation = G }",
+        ),
+    ];
+    let rest = message.strip_prefix("data did not match any variant of untagged enum ")?;
+    shapes
+        .iter()
+        .find(|(name, _)| rest.trim() == *name)
+        .map(|(_, shapes)| *shapes)
+}

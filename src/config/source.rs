@@ -50,6 +50,10 @@ impl<'a> Source<'a> {
                 None => Location::file(self.path),
             };
             let message = e.message().trim_end();
+            // serde names an untagged enum's type, not what may be written.
+            if let Some(shapes) = super::schema::untagged_shapes(message) {
+                return Problem::new(location, "", format!("expected {shapes}"));
+            }
             // A misspelt field is not a syntax error: say what to do about it.
             let advice = if message.starts_with("unknown field") {
                 "check its spelling or remove it"

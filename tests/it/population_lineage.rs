@@ -211,6 +211,15 @@ fn population_mistakes_name_the_file_line_and_field() {
         assert!(e.contains(expected), "expected {expected:?} in:\n{e}");
         assert!(e.contains("populations.toml:"), "no file and line in:\n{e}");
     }
+    // Values of several shapes say which shapes.
+    let e = load_err(&two_populations(4, "[output]\nexpress = { sampel = 6 }\n"));
+    assert!(
+        e.contains("populations.toml:") && e.contains("expected express = \"all\""),
+        "{e}"
+    );
+    let e =
+        load_err(&two_populations(4, "").replacen(r#"founders = ["sm", "sf"]"#, "founders = 3", 1));
+    assert!(e.contains("expected founders = [\"id\", ...] or"), "{e}");
     // Express mistakes too.
     let e = load_err(&two_populations(4, "[output]\nexpress = \"some\"\n"));
     assert!(e.contains("output.express: 'some' is not a choice"), "{e}");
