@@ -94,6 +94,19 @@ enum Command {
         #[arg(long)]
         blender: Option<PathBuf>,
     },
+    /// Write a starter lineage for the founders of a drop folder (founders.json or its
+    /// GLBs): LINEAGE.toml, LINEAGE.genome.toml and LINEAGE.zones.toml, then check it.
+    Init {
+        /// The drop folder holding the founder GLBs (and the exporter's founders.json).
+        drop_dir: PathBuf,
+        /// The lineage file to write, NAME.toml, in DROP_DIR or a folder above it
+        /// (default: DROP_DIR/lineage.toml); the genome and zones files go beside it.
+        #[arg(long, value_name = "FILE")]
+        out: Option<PathBuf>,
+        /// Replace the three files if they exist (otherwise kindred init refuses).
+        #[arg(long)]
+        force: bool,
+    },
     /// Validate a lineage and its meshes and report every problem.
     Check {
         /// The lineage TOML.
@@ -145,14 +158,17 @@ enum Command {
         /// notifications (network drives, WSL).
         #[arg(long, value_name = "MS", num_args = 0..=1, default_missing_value = "500")]
         poll: Option<u64>,
-        /// Run the Blender tree script after each successful build (saves OUT/L.blend).
+        /// Run the Blender tree script after each successful build that changed
+        /// something (saves OUT/L.blend).
         #[arg(long)]
         tree: bool,
         /// Debounce delay: a burst of events ends after this many quiet milliseconds.
         #[arg(long, value_name = "MS", default_value_t = 50)]
         debounce: u64,
-        /// How long a file still being written (a GLB shorter than its length
-        /// header) is waited for after its last modification before it is reported.
+        /// How long writing still in progress is waited for: a GLB shorter than its
+        /// length header (then reported), or an export (its `.kindred-export-*`
+        /// folder: builds wait for the whole export, until it ends or the drop
+        /// folder is quiet for MS).
         #[arg(long, value_name = "MS", default_value_t = 3000)]
         settle: u64,
         /// Worker threads per build (default: one per core).
@@ -226,6 +242,18 @@ fn run_cli() -> ExitCode {
         .map(|blend| {
             eprintln!("saved {}", blend.display());
         }),
+        Command::Init {
+            drop_dir,
+            out: file,
+            force,
+        } => commands::init(
+            &commands::InitOptions {
+                drop_dir,
+                out: file,
+                force,
+            },
+            &mut out,
+        ),
         Command::Check {
             lineage,
             confinement,
