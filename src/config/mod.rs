@@ -133,8 +133,14 @@ impl Validator<'_> {
         let mut genome = self.genome(header)?;
         self.palettes(&file, &mut genome);
         let ids = self.ids(&file)?;
-        let declares_populations =
-            !(file.population.is_empty() && file.migration.is_empty() && file.output.is_none());
+        // `[output]` alone (say a pack `format`) plans no population; an
+        // `express` is checked even without one.
+        let declares_populations = !(file.population.is_empty()
+            && file.migration.is_empty()
+            && file
+                .output
+                .as_ref()
+                .is_none_or(|o| o.get_ref().express.is_none()));
         let plan = if declares_populations {
             Some(self.world(&file, &genome, &ids)?)
         } else {
