@@ -7,10 +7,12 @@ mod check;
 mod cross;
 mod init;
 mod inspect;
+mod report;
 mod run;
 
 pub use check::check;
 pub use cross::{CrossOptions, MAX_COUNT, cross};
 pub use init::{DEFAULT_FILE, InitOptions, init};
 pub use inspect::inspect;
+pub use report::{SUMMARY_JSON, SUMMARY_SVG, report};
 pub use run::{default_out, run, run_lineage};

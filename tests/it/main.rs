@@ -11,6 +11,8 @@ mod kill;
 mod mesh;
 mod ownership;
 mod perf;
+mod population;
+mod population_lineage;
 mod run;
 mod support;
 mod surface;
