@@ -12,6 +12,7 @@
 //! - [`build`], [`claim`] and [`output`]: the pipeline, the ownership and
 //!   lock of its output folder, and its atomic swap;
 //! - [`describe`]: how genotypes and phenotypes are named in outputs;
+//! - [`pack`]: crowd packs (one shared mesh, morph weights per individual);
 //! - [`commands`]: the subcommands over validated options;
 //! - [`watch`]: the drop-folder daemon.
 
@@ -28,6 +29,7 @@ pub mod layout;
 pub mod lineage;
 pub mod mesh;
 pub mod output;
+pub mod pack;
 pub mod paths;
 pub mod seed;
 pub mod watch;

@@ -332,10 +332,14 @@ pub struct GlbContent<'a> {
 }
 
 /// Where one buffer view's bytes come from; filled straight into the output.
-enum ViewData<'a> {
+pub(crate) enum ViewData<'a> {
+    /// `f32` triples.
     Vec3s(&'a [Vec3]),
+    /// `f32` pairs.
     Vec2s(&'a [[f32; 2]]),
+    /// Indices written as `u16` (each must fit).
     U16s(&'a [u32]),
+    /// Indices written as `u32`.
     U32s(&'a [u32]),
 }
 
@@ -383,7 +387,7 @@ impl ViewData<'_> {
 /// `min`/`max` gives them. Four independent chains hide the latency of
 /// `min`/`max`; a non-zero, non-NaN extreme does not depend on the order, and
 /// otherwise (where the sign of a zero could) the sequential pass decides.
-fn bounds(positions: &[Vec3]) -> (Vec3, Vec3) {
+pub(crate) fn bounds(positions: &[Vec3]) -> (Vec3, Vec3) {
     let sequential = || {
         let (mut lo, mut hi) = (Vec3::splat(f32::INFINITY), Vec3::splat(f32::NEG_INFINITY));
         for v in positions {
@@ -417,6 +421,113 @@ fn bounds(positions: &[Vec3]) -> (Vec3, Vec3) {
     (l, h)
 }
 
+/// `ARRAY_BUFFER`, the target of vertex attribute views.
+pub(crate) const ARRAY: json::buffer::Target = json::buffer::Target::ArrayBuffer;
+
+/// A GLB's binary chunk being laid out: views 4-byte aligned, in order, their
+/// bytes converted straight into the output by [`Bin::write`].
+#[derive(Default)]
+pub(crate) struct Bin<'a> {
+    views: Vec<(usize, ViewData<'a>)>,
+    len: usize,
+}
+
+impl<'a> Bin<'a> {
+    /// Lays out one view of `data` and adds it to `root` (`target` `None` for
+    /// views that are not vertex or index data, such as sparse accessors').
+    pub(crate) fn view(
+        &mut self,
+        root: &mut json::Root,
+        data: ViewData<'a>,
+        target: Option<json::buffer::Target>,
+    ) -> json::Index<json::buffer::View> {
+        let offset = self.len.next_multiple_of(4);
+        self.len = offset + data.len();
+        let index = root.push(json::buffer::View {
+            buffer: json::Index::new(0),
+            byte_length: USize64::from(data.len()),
+            byte_offset: Some(USize64::from(offset)),
+            byte_stride: None,
+            extensions: None,
+            extras: Default::default(),
+            name: None,
+            target: target.map(Valid),
+        });
+        self.views.push((offset, data));
+        index
+    }
+
+    /// Length of the binary chunk, padded.
+    pub(crate) fn padded_len(&self) -> usize {
+        self.len.next_multiple_of(4)
+    }
+
+    /// Adds the one buffer to `root` and serialises it.
+    pub(crate) fn finish(&self, root: &mut json::Root) -> Vec<u8> {
+        root.buffers.push(json::Buffer {
+            byte_length: USize64::from(self.padded_len()),
+            extensions: None,
+            extras: Default::default(),
+            name: None,
+            uri: None,
+        });
+        json::serialize::to_vec(root).unwrap_or_default()
+    }
+
+    /// Writes the container into `out` (cleared first), as
+    /// `gltf::binary::Glb::to_writer` lays it out: header, the JSON chunk
+    /// padded with spaces, the BIN chunk padded with zeros, each view
+    /// converted in place.
+    pub(crate) fn write(&self, json_bytes: &[u8], out: &mut Vec<u8>) {
+        let bin_len = self.padded_len();
+        let json_padded = json_bytes.len().next_multiple_of(4);
+        let length = 12 + 8 + json_padded + 8 + bin_len;
+        out.clear();
+        out.reserve(length);
+        out.extend_from_slice(b"glTF");
+        out.extend_from_slice(&2u32.to_le_bytes());
+        out.extend_from_slice(&(length as u32).to_le_bytes());
+        out.extend_from_slice(&(json_padded as u32).to_le_bytes());
+        out.extend_from_slice(b"JSON");
+        out.extend_from_slice(json_bytes);
+        out.resize(20 + json_padded, b' ');
+        out.extend_from_slice(&(bin_len as u32).to_le_bytes());
+        out.extend_from_slice(b"BIN\0");
+        let start = out.len();
+        out.resize(start + bin_len, 0);
+        let bin = &mut out[start..];
+        for (offset, data) in &self.views {
+            data.fill(&mut bin[*offset..*offset + data.len()]);
+        }
+    }
+}
+
+/// Adds an accessor to `root` (`view` `None`: all zeros, or sparse).
+pub(crate) fn accessor(
+    root: &mut json::Root,
+    view: Option<json::Index<json::buffer::View>>,
+    count: usize,
+    component: json::accessor::ComponentType,
+    type_: json::accessor::Type,
+    bounds: Option<(serde_json::Value, serde_json::Value)>,
+) -> json::Index<json::Accessor> {
+    let (min, max) = bounds.unzip();
+    root.push(json::Accessor {
+        buffer_view: view,
+        byte_offset: view.map(|_| USize64(0)),
+        count: USize64::from(count),
+        component_type: Valid(json::accessor::GenericComponentType(component)),
+        extensions: None,
+        extras: Default::default(),
+        type_: Valid(type_),
+        min,
+        max,
+        name: None,
+        normalized: false,
+        sparse: None,
+    })
+}
+
 /// Encodes one individual as a GLB into `out` (cleared first).
 ///
 /// The JSON is built first with the binary chunk's layout (views 4-byte
@@ -433,75 +544,32 @@ pub fn write(content: &GlbContent<'_>, out: &mut Vec<u8>) {
         },
         ..Default::default()
     };
-    let mut views: Vec<(usize, ViewData<'_>)> = Vec::new();
-    let mut bin_len = 0usize;
-    let buffer = json::Index::<json::Buffer>::new(0);
-
-    let mut push_view = |root: &mut json::Root, length: usize, target: json::buffer::Target| {
-        let offset = bin_len.next_multiple_of(4);
-        bin_len = offset + length;
-        let index = root.push(json::buffer::View {
-            buffer,
-            byte_length: USize64::from(length),
-            byte_offset: Some(USize64::from(offset)),
-            byte_stride: None,
-            extensions: None,
-            extras: Default::default(),
-            name: None,
-            target: Some(Valid(target)),
-        });
-        (index, offset)
-    };
-    let accessor = |root: &mut json::Root,
-                    view: json::Index<json::buffer::View>,
-                    count: usize,
-                    component: json::accessor::ComponentType,
-                    type_: json::accessor::Type,
-                    bounds: Option<(serde_json::Value, serde_json::Value)>| {
-        let (min, max) = bounds.unzip();
-        root.push(json::Accessor {
-            buffer_view: Some(view),
-            byte_offset: Some(USize64(0)),
-            count: USize64::from(count),
-            component_type: Valid(json::accessor::GenericComponentType(component)),
-            extensions: None,
-            extras: Default::default(),
-            type_: Valid(type_),
-            min,
-            max,
-            name: None,
-            normalized: false,
-            sparse: None,
-        })
-    };
+    let mut bin = Bin::default();
 
     let mut primitives = Vec::new();
     for p in &topology.primitives {
         let range = p.vertices.clone();
         let positions = &content.positions[range.clone()];
         let (lo, hi) = bounds(positions);
-        let data = ViewData::Vec3s(positions);
-        let (view, offset) = push_view(&mut root, data.len(), json::buffer::Target::ArrayBuffer);
-        views.push((offset, data));
+        let view = bin.view(&mut root, ViewData::Vec3s(positions), Some(ARRAY));
         let bounds = (
             serde_json::json!(lo.to_array()),
             serde_json::json!(hi.to_array()),
         );
         let pos = accessor(
             &mut root,
-            view,
+            Some(view),
             positions.len(),
             json::accessor::ComponentType::F32,
             json::accessor::Type::Vec3,
             Some(bounds),
         );
 
-        let data = ViewData::Vec3s(&content.normals[range.clone()]);
-        let (view, offset) = push_view(&mut root, data.len(), json::buffer::Target::ArrayBuffer);
-        views.push((offset, data));
+        let normals = ViewData::Vec3s(&content.normals[range.clone()]);
+        let view = bin.view(&mut root, normals, Some(ARRAY));
         let nor = accessor(
             &mut root,
-            view,
+            Some(view),
             positions.len(),
             json::accessor::ComponentType::F32,
             json::accessor::Type::Vec3,
@@ -512,13 +580,10 @@ pub fn write(content: &GlbContent<'_>, out: &mut Vec<u8>) {
         attributes.insert(Valid(json::mesh::Semantic::Positions), pos);
         attributes.insert(Valid(json::mesh::Semantic::Normals), nor);
         if let Some(uvs) = &p.uvs {
-            let data = ViewData::Vec2s(uvs);
-            let (view, offset) =
-                push_view(&mut root, data.len(), json::buffer::Target::ArrayBuffer);
-            views.push((offset, data));
+            let view = bin.view(&mut root, ViewData::Vec2s(uvs), Some(ARRAY));
             let tex = accessor(
                 &mut root,
-                view,
+                Some(view),
                 uvs.len(),
                 json::accessor::ComponentType::F32,
                 json::accessor::Type::Vec2,
@@ -533,12 +598,11 @@ pub fn write(content: &GlbContent<'_>, out: &mut Vec<u8>) {
         } else {
             ViewData::U32s(&p.indices)
         };
-        let (view, offset) = push_view(
+        let view = bin.view(
             &mut root,
-            data.len(),
-            json::buffer::Target::ElementArrayBuffer,
+            data,
+            Some(json::buffer::Target::ElementArrayBuffer),
         );
-        views.push((offset, data));
         let component = if small {
             json::accessor::ComponentType::U16
         } else {
@@ -546,7 +610,7 @@ pub fn write(content: &GlbContent<'_>, out: &mut Vec<u8>) {
         };
         let indices = accessor(
             &mut root,
-            view,
+            Some(view),
             p.indices.len(),
             component,
             json::accessor::Type::Scalar,
@@ -563,15 +627,6 @@ pub fn write(content: &GlbContent<'_>, out: &mut Vec<u8>) {
             targets: None,
         });
     }
-    let bin_len = bin_len.next_multiple_of(4);
-    root.buffers.push(json::Buffer {
-        byte_length: USize64::from(bin_len),
-        extensions: None,
-        extras: Default::default(),
-        name: None,
-        uri: None,
-    });
-
     root.materials = topology.materials.iter().map(untextured).collect();
     for &(m, rgba) in content.colours {
         if let Some(material) = root.materials.get_mut(m) {
@@ -602,33 +657,13 @@ pub fn write(content: &GlbContent<'_>, out: &mut Vec<u8>) {
     });
     root.scene = Some(scene);
 
-    // The container, as `gltf::binary::Glb::to_writer` lays it out: header,
-    // JSON chunk padded with spaces, BIN chunk padded with zeros.
-    let json_bytes = json::serialize::to_vec(&root).unwrap_or_default();
-    let json_padded = json_bytes.len().next_multiple_of(4);
-    let length = 12 + 8 + json_padded + 8 + bin_len;
-    out.clear();
-    out.reserve(length);
-    out.extend_from_slice(b"glTF");
-    out.extend_from_slice(&2u32.to_le_bytes());
-    out.extend_from_slice(&(length as u32).to_le_bytes());
-    out.extend_from_slice(&(json_padded as u32).to_le_bytes());
-    out.extend_from_slice(b"JSON");
-    out.extend_from_slice(&json_bytes);
-    out.resize(20 + json_padded, b' ');
-    out.extend_from_slice(&(bin_len as u32).to_le_bytes());
-    out.extend_from_slice(b"BIN\0");
-    let start = out.len();
-    out.resize(start + bin_len, 0);
-    let bin = &mut out[start..];
-    for (offset, data) in &views {
-        data.fill(&mut bin[*offset..*offset + data.len()]);
-    }
+    let json_bytes = bin.finish(&mut root);
+    bin.write(&json_bytes, out);
 }
 
 /// A founder's material without textures (kindred writes no images) and
 /// without extensions that would refer to them.
-fn untextured(m: &json::Material) -> json::Material {
+pub(crate) fn untextured(m: &json::Material) -> json::Material {
     let mut m = m.clone();
     m.pbr_metallic_roughness.base_color_texture = None;
     m.pbr_metallic_roughness.metallic_roughness_texture = None;

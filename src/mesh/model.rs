@@ -35,6 +35,8 @@
 //! and frames, but moves each landmark's sphere rigidly: the landmark's local
 //! displacement `v` moves the vertices within `R` of it by `v (R − d) / R`.
 
+pub mod morph;
+
 use glam::{Mat3, Vec3};
 
 use super::diagnostics;
@@ -473,24 +475,7 @@ impl Model {
         normals: &mut Vec<Vec3>,
     ) {
         let s = slot(sex);
-        let mix = |gene: GeneIndex| -> Mix {
-            shapes
-                .iter()
-                .find(|(g, _)| *g == gene)
-                .map(|(_, e)| {
-                    e.by_allele()
-                        .into_iter()
-                        .filter(|&(_, w)| w > 0.0)
-                        .filter_map(|(a, w)| match alleles.get(a).kind {
-                            AlleleKind::Shape { source, .. } => {
-                                Some((self.variant[source] as usize, w as f32))
-                            }
-                            _ => None,
-                        })
-                        .collect()
-                })
-                .unwrap_or_default()
-        };
+        let mix = |gene: GeneIndex| self.mix(shapes, alleles, gene);
         let body = self.global.map(mix).unwrap_or_default();
         let blend =
             self.expression == ExpressionModel::Region && self.normals == NormalModel::Blend;
@@ -553,6 +538,34 @@ impl Model {
                 recompute(&self.topology, positions, &self.welds, normals);
             }
         }
+    }
+}
+
+impl Model {
+    /// One gene's expressed alleles as `(variant, weight)`, weights > 0, in
+    /// the order of the expression's terms (empty when the gene is absent).
+    fn mix(
+        &self,
+        shapes: &[(GeneIndex, ShapeExpression)],
+        alleles: &AlleleTable,
+        gene: GeneIndex,
+    ) -> Mix {
+        shapes
+            .iter()
+            .find(|(g, _)| *g == gene)
+            .map(|(_, e)| {
+                e.by_allele()
+                    .into_iter()
+                    .filter(|&(_, w)| w > 0.0)
+                    .filter_map(|(a, w)| match alleles.get(a).kind {
+                        AlleleKind::Shape { source, .. } => {
+                            Some((self.variant[source] as usize, w as f32))
+                        }
+                        _ => None,
+                    })
+                    .collect()
+            })
+            .unwrap_or_default()
     }
 }
 
