@@ -5,13 +5,14 @@
 //! with its file, line and column. The schema is in [`schema`].
 //!
 //! The checks are grouped by the kind of mistake they catch, each a file
-//! adding methods to [`Validator`]: `source.rs` (reading and parsing),
+//! adding methods to `Validator`: `source.rs` (reading and parsing),
 //! `confine.rs` (paths that leave the lineage's folder), `genes.rs` (the
 //! genome and names of genes and traits), `founders.rs` (founders and their
 //! alleles), `pedigree.rs` (ids and couples), `mesh.rs` (mesh settings and
 //! regions); `field.rs` builds the field paths problems name, `convert.rs`
 //! turns the schema's enums into the domain's.
 
+pub mod raw;
 pub mod schema;
 
 mod confine;
@@ -40,7 +41,7 @@ pub(crate) use suggest::closest;
 pub use genome::{DEFAULT_GENOME, MAX_GENES, MAX_LENGTH_CM, parse_genome};
 
 /// The largest TOML file kindred reads.
-pub const MAX_TOML_BYTES: u64 = 16 * 1024 * 1024;
+pub const MAX_TOML_BYTES: u64 = crate::input::MAX_TEXT_BYTES;
 
 /// How a lineage is loaded.
 #[derive(Clone, Debug, Default, PartialEq, Eq)]
