@@ -51,6 +51,7 @@ fn run_once(lineage: &Path, out: &Path) -> Duration {
         out: out.to_path_buf(),
         jobs: None,
         progress: false,
+        ..Default::default()
     };
     let t = Instant::now();
     kindred::commands::run(lineage, &options).expect("run succeeds");

@@ -38,6 +38,18 @@ pub struct BuildOptions {
     pub jobs: Option<usize>,
     /// Show a progress bar (on a terminal).
     pub progress: bool,
+    /// One GLB per individual, or a crowd pack ([`crate::pack`]).
+    pub format: OutputFormat,
+}
+
+/// What a build writes per individual.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub enum OutputFormat {
+    /// `individuals/<id>.glb`, one GLB each.
+    #[default]
+    Glb,
+    /// `pack/part-NNNNN.glb`: shared mesh and morph targets, one node each.
+    Pack,
 }
 
 /// What a build did.
@@ -68,10 +80,10 @@ struct Job<'a> {
 
 /// What one individual's GLB is made of: cheap to compute (microseconds),
 /// too big (kilobytes) to hold for every individual at once.
-struct Details {
-    phenotype: Phenotype,
-    extras: Value,
-    colours: Vec<(usize, [f32; 4])>,
+pub(crate) struct Details {
+    pub(crate) phenotype: Phenotype,
+    pub(crate) extras: Value,
+    pub(crate) colours: Vec<(usize, [f32; 4])>,
 }
 
 /// Claims `options.out` (ownership and lock, see [`crate::claim`]) and
@@ -90,6 +102,9 @@ pub fn build_claimed(
     claim: &Claim,
     options: &BuildOptions,
 ) -> Result<BuildReport> {
+    if options.format == OutputFormat::Pack {
+        return crate::pack::build::build_claimed(lineage, model, claim, options);
+    }
     let started = Instant::now();
     let family = lineage.breed();
     let positions = layout(&lineage.pedigree);
@@ -141,7 +156,10 @@ pub fn build_claimed(
         reused += usize::from(r?);
     }
 
-    write_manifest(lineage, &family, &jobs, &positions, &staging)?;
+    let ids = jobs.iter().map(|j| (j.person, j.id));
+    write_manifest(lineage, &family, ids, &positions, &staging, &|_, id| {
+        mesh_path(id)
+    })?;
     let state = fingerprint::state(jobs.iter().map(|j| (j.id, j.fingerprint)));
     staging.write(STATE, &state)?;
     staging.commit()?;
@@ -182,7 +200,7 @@ pub fn worker_threads(jobs: Option<usize>) -> Result<usize> {
     }
 }
 
-fn progress_bar(enabled: bool, len: u64) -> Option<indicatif::ProgressBar> {
+pub(crate) fn progress_bar(enabled: bool, len: u64) -> Option<indicatif::ProgressBar> {
     use std::io::IsTerminal;
     if !enabled || !std::io::stderr().is_terminal() {
         return None;
@@ -221,7 +239,7 @@ fn job<'a>(
 }
 
 /// An individual's phenotype, node extras and material colours.
-fn details(lineage: &Lineage, model: &Model, family: &Family, person: usize) -> Details {
+pub(crate) fn details(lineage: &Lineage, model: &Model, family: &Family, person: usize) -> Details {
     let pedigree = &lineage.pedigree;
     let id = pedigree.persons[person].id.as_str();
     let phenotype = express(lineage, &family.genotypes[person]);
@@ -274,27 +292,29 @@ fn encode(
     glb::write(&content, bytes);
 }
 
-fn write_manifest(
+/// Streams the manifest of `individuals` (`(person, id)`), `mesh` naming
+/// the file that holds each one's mesh.
+pub(crate) fn write_manifest<'a>(
     lineage: &Lineage,
     family: &Family,
-    jobs: &[Job<'_>],
+    individuals: impl Iterator<Item = (usize, &'a str)>,
     layout: &[[f64; 2]],
     staging: &Staging,
+    mesh: &dyn Fn(usize, &str) -> String,
 ) -> Result<()> {
     let path = staging.dir().join(MANIFEST);
     let pedigree = &lineage.pedigree;
     let mut writer = ManifestWriter::create(&path, &lineage.name, lineage.seed)?;
-    for job in jobs {
-        let p = job.person;
+    for (p, id) in individuals {
         let (father, mother) = manifest::parents(pedigree, p);
         writer.individual(&Individual {
-            id: job.id.to_string(),
+            id: id.to_string(),
             sex: family.sexes[p].as_str().to_string(),
             generation: pedigree.generation[p],
             founder: pedigree.is_founder(p),
             father: father.map(str::to_string),
             mother: mother.map(str::to_string),
-            mesh: mesh_path(job.id),
+            mesh: mesh(p, id),
             layout: layout[p],
             genotype: genotype_json(lineage, &family.genotypes[p]),
             phenotype: phenotype_json(lineage, &express(lineage, &family.genotypes[p])),

@@ -166,9 +166,11 @@ fn refuse_read_only(out: &Path, target: &Path) -> Result<()> {
     let mut folders = vec![parent.to_path_buf()];
     if target.is_dir() {
         folders.push(target.to_path_buf());
-        let individuals = target.join("individuals");
-        if individuals.is_dir() {
-            folders.push(individuals);
+        for folder in ["individuals", "pack"] {
+            let dir = target.join(folder);
+            if dir.is_dir() {
+                folders.push(dir);
+            }
         }
     }
     for folder in folders {
@@ -353,20 +355,23 @@ fn foreign_file(target: &Path, names: &[String]) -> Result<Option<String>> {
         let meta = fs::symlink_metadata(&path).map_err(|e| Error::io("read", &path, e))?;
         let ours = match name.as_str() {
             MARKER | MANIFEST | STATE => meta.is_file(),
-            "individuals" => meta.is_dir(),
+            "individuals" | "pack" => meta.is_dir(),
             _ => false,
         };
         if !ours {
             return Ok(Some(name.clone()));
         }
     }
-    let individuals = target.join("individuals");
-    if individuals.is_dir() {
-        for name in entry_names(&individuals)? {
-            let path = individuals.join(&name);
-            let is_file = fs::symlink_metadata(&path).is_ok_and(|m| m.is_file());
-            if !(is_file && name.ends_with(".glb")) {
-                return Ok(Some(format!("individuals/{name}")));
+    // `individuals/` holds one GLB per individual, `pack/` a crowd pack's.
+    for folder in ["individuals", "pack"] {
+        let dir = target.join(folder);
+        if dir.is_dir() {
+            for name in entry_names(&dir)? {
+                let path = dir.join(&name);
+                let is_file = fs::symlink_metadata(&path).is_ok_and(|m| m.is_file());
+                if !(is_file && name.ends_with(".glb")) {
+                    return Ok(Some(format!("{folder}/{name}")));
+                }
             }
         }
     }

@@ -108,7 +108,13 @@ pub const MAX_TEXT_BYTES: u64 = 16 * 1024 * 1024;
 /// Reads a UTF-8 text file within [`MAX_TEXT_BYTES`]; on failure, the
 /// sentence to show, starting with `what` ("the weight map is not UTF-8…").
 pub fn read_text(path: &Path, what: &str) -> Result<String, String> {
-    match read_text_limited(path, MAX_TEXT_BYTES) {
+    read_text_within(path, what, MAX_TEXT_BYTES)
+}
+
+/// [`read_text`] within `limit` bytes (lineage files have a limit of their
+/// own, `config::MAX_LINEAGE_BYTES`).
+pub fn read_text_within(path: &Path, what: &str, limit: u64) -> Result<String, String> {
+    match read_text_limited(path, limit) {
         Ok(Some(text)) => Ok(text),
         Ok(None) => Err(format!("{what} is not UTF-8 text; save it as UTF-8")),
         Err(e) => Err(format!("{what} {}", e.message())),

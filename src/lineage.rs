@@ -16,8 +16,10 @@ use crate::genetics::{AlleleTable, DominanceMode, GeneIndex, Genome};
 pub const DEFAULT_MEIOSES_PER_PARENT: u32 = 32;
 /// The most meioses per parent a lineage may ask for.
 pub const MAX_MEIOSES_PER_PARENT: u32 = 4096;
-/// The most individuals (founders and children) in one lineage.
-pub const MAX_INDIVIDUALS: usize = 100_000;
+/// The most individuals (founders and children) in one lineage: memory
+/// grows by a bounded amount per individual (genotypes, pedigree, ids;
+/// docs/performance.md measures it), and meshes are streamed.
+pub const MAX_INDIVIDUALS: usize = 2_000_000;
 /// The longest id (ids become file names).
 pub const MAX_ID_LEN: usize = 64;
 

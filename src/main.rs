@@ -46,6 +46,10 @@ enum Command {
         /// Allow paths that lead outside the lineage's folder (absolute, `..`, symlinks).
         #[arg(long)]
         allow_outside: bool,
+        /// Write a crowd pack (pack/part-NNNNN.glb: one shared mesh with morph targets,
+        /// one node per individual with its weights) instead of one GLB per individual.
+        #[arg(long)]
+        pack: bool,
     },
     /// Import a run's output into Blender as a family tree (.blend, optional PNG preview and head portraits).
     Tree {
@@ -172,7 +176,15 @@ fn run_cli() -> ExitCode {
             jobs,
             quiet,
             allow_outside,
-        } => run(&lineage, out, jobs, quiet, &load_options(allow_outside)),
+            pack,
+        } => run(
+            &lineage,
+            out,
+            jobs,
+            quiet,
+            pack,
+            &load_options(allow_outside),
+        ),
         Command::Tree {
             output,
             blend,
@@ -264,6 +276,7 @@ fn run(
     out: Option<PathBuf>,
     jobs: Option<usize>,
     quiet: bool,
+    pack: bool,
     load: &config::LoadOptions,
 ) -> kindred::Result<()> {
     kindred::build::worker_threads(jobs)?;
@@ -273,6 +286,11 @@ fn run(
         out: out.clone(),
         jobs,
         progress: !quiet,
+        format: if pack {
+            kindred::build::OutputFormat::Pack
+        } else {
+            kindred::build::OutputFormat::Glb
+        },
     };
     let report = commands::run_lineage(&lineage, &options)?;
     for w in &report.warnings {

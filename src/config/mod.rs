@@ -35,13 +35,16 @@ use crate::genetics::alleles::MAX_ALLELES;
 use crate::lineage::{DEFAULT_MEIOSES_PER_PARENT, Lineage, MAX_MEIOSES_PER_PARENT};
 use confine::Root;
 use founders::FounderDraft;
-pub(crate) use source::{Source, read_text};
+pub(crate) use source::Source;
 pub(crate) use suggest::closest;
 
 pub use genome::{DEFAULT_GENOME, MAX_GENES, MAX_LENGTH_CM, parse_genome};
 
-/// The largest TOML file kindred reads.
+/// The largest genome or regions TOML file (and weight map) kindred reads.
 pub const MAX_TOML_BYTES: u64 = crate::input::MAX_TEXT_BYTES;
+/// The largest lineage file: a million individuals take about 60 MB of
+/// TOML (scripts/make_lineage.py), so lineage files have a limit of their own.
+pub const MAX_LINEAGE_BYTES: u64 = 256 * 1024 * 1024;
 
 /// How a lineage is loaded.
 #[derive(Clone, Debug, Default, PartialEq, Eq)]
@@ -63,7 +66,7 @@ pub fn load(path: &Path) -> Result<Lineage> {
 
 /// Loads and validates a lineage file and the files it names.
 pub fn load_with(path: &Path, options: &LoadOptions) -> Result<Lineage> {
-    let text = read_text(path, "the lineage file").map_err(|p| Error::Lineage(vec![p]))?;
+    let text = source::read_lineage_text(path).map_err(|p| Error::Lineage(vec![p]))?;
     load_str_with(path, &text, options)
 }
 

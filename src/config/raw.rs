@@ -26,7 +26,7 @@ fn is_lineage_text(text: &str) -> bool {
 /// A TOML file's text, read as the loader reads it (a regular file within
 /// the size limit: a FIFO here must not hang the daemon).
 fn raw_text(path: &Path) -> Option<String> {
-    crate::input::read_text_limited(path, super::MAX_TOML_BYTES)
+    crate::input::read_text_limited(path, super::MAX_LINEAGE_BYTES)
         .ok()
         .flatten()
 }

@@ -66,6 +66,12 @@ pub(crate) fn read_text(path: &Path, what: &str) -> std::result::Result<String, 
     crate::input::read_text(path, what).map_err(|m| Problem::new(Location::file(path), "", m))
 }
 
+/// Reads a lineage file within [`super::MAX_LINEAGE_BYTES`].
+pub(crate) fn read_lineage_text(path: &Path) -> std::result::Result<String, Problem> {
+    crate::input::read_text_within(path, "the lineage file", super::MAX_LINEAGE_BYTES)
+        .map_err(|m| Problem::new(Location::file(path), "", m))
+}
+
 impl Validator<'_> {
     /// Reads a file the lineage names at `name`; a failure is placed at that
     /// name, with the resolved path.

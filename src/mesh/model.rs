@@ -107,6 +107,8 @@ pub struct Model {
     variant: Vec<u32>,
     /// Per founder: its mesh (an index into `meshes`).
     founder_mesh: Vec<u32>,
+    /// Per variant: its sex slot (whose average its displacement is from).
+    variant_sex: Vec<u8>,
     /// Per variant: displacement from its sex's average.
     displacements: Vec<Vec<Vec3>>,
     normal_deltas: Vec<Vec<Vec3>>,
@@ -390,6 +392,7 @@ impl Model {
             average_normals,
             variant,
             founder_mesh: inputs.founder_mesh.iter().map(|&m| m as u32).collect(),
+            variant_sex: variants.iter().map(|&(_, s)| s as u8).collect(),
             displacements,
             normal_deltas,
             meshes,

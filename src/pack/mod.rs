@@ -11,6 +11,7 @@
 //! the same shared mesh and targets (those of the whole lineage), so a part
 //! can be loaded, and written by a shard, on its own.
 
+pub mod build;
 pub mod writer;
 
 use std::collections::BTreeSet;

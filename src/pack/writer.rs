@@ -52,15 +52,10 @@ impl Part {
         self.count == 0
     }
 
-    /// Adds one individual's node: its name (id), morph weights (one per
-    /// target), node extras and material colours.
-    pub fn add(
-        &mut self,
-        name: &str,
-        weights: &[f32],
-        extras: &Value,
-        colours: &[(usize, [f32; 4])],
-    ) {
+    /// Adds one individual's node: its material colours and the rest of
+    /// its node from [`node`] (formatted apart, so callers can do that in
+    /// parallel).
+    pub fn add(&mut self, colours: &[(usize, [f32; 4])], node: &str) {
         let key: Colours = colours
             .iter()
             .map(|&(m, c)| (m, c.map(f32::to_bits)))
@@ -74,19 +69,7 @@ impl Part {
             self.nodes.push(',');
         }
         self.count += 1;
-        let name = Value::from(name);
-        let _ = write!(
-            self.nodes,
-            "{{\"mesh\":{class},\"name\":{name},\"weights\":["
-        );
-        for (i, w) in weights.iter().enumerate() {
-            if i > 0 {
-                self.nodes.push(',');
-            }
-            // Shortest text that reads back as the same f32 ("0", "0.25").
-            let _ = write!(self.nodes, "{w}");
-        }
-        let _ = write!(self.nodes, "],\"extras\":{extras}}}");
+        let _ = write!(self.nodes, "{{\"mesh\":{class},{node}");
     }
 
     /// Encodes the part as a GLB into `out` (cleared first). `names` are the
@@ -273,6 +256,23 @@ impl Part {
     }
 }
 
+/// A node's JSON fields after its mesh, and its closing brace: name (the
+/// individual's id), morph weights (one per target) and extras.
+pub fn node(name: &str, weights: &[f32], extras: &Value) -> String {
+    let mut text = String::with_capacity(64 + 4 * weights.len());
+    let name = Value::from(name);
+    let _ = write!(text, "\"name\":{name},\"weights\":[");
+    for (i, w) in weights.iter().enumerate() {
+        if i > 0 {
+            text.push(',');
+        }
+        // Shortest text that reads back as the same f32 ("0", "0.25").
+        let _ = write!(text, "{w}");
+    }
+    let _ = write!(text, "],\"extras\":{extras}}}");
+    text
+}
+
 fn json_bounds((lo, hi): (Vec3, Vec3)) -> (Value, Value) {
     (
         serde_json::json!(lo.to_array()),
@@ -348,17 +348,16 @@ fn delta<'a>(
     };
     let (lo, hi) = span(indices, &range);
     if lo == hi {
-        // POSITION accessors need bounds; a zero one serves both attributes.
-        return *zeros.get_or_insert_with(|| {
-            accessor(
-                root,
-                None,
-                count,
-                f32s,
-                vec3,
-                Some(json_bounds((Vec3::ZERO, Vec3::ZERO))),
-            )
-        });
+        // A target that does not touch the primitive: one explicit zero
+        // (readers such as the `gltf` crate want data behind an accessor),
+        // shared by every such target of the primitive.
+        if let Some(z) = zeros {
+            return *z;
+        }
+        let zero = json_bounds((Vec3::ZERO, Vec3::ZERO));
+        let z = sparse(root, bin, &ZERO_INDEX, &ZERO_VALUE, count, Some(zero));
+        *zeros = Some(z);
+        return z;
     }
     let values = &d.values[lo..hi];
     let bounds = position.then(|| {
@@ -370,6 +369,23 @@ fn delta<'a>(
         }
         json_bounds((l, h))
     });
+    sparse(root, bin, local, values, count, bounds)
+}
+
+static ZERO_INDEX: [u32; 1] = [0];
+static ZERO_VALUE: [Vec3; 1] = [Vec3::ZERO];
+
+/// A sparse VEC3 accessor of `count` elements: zeros but `values` at `local`.
+fn sparse<'a>(
+    root: &mut json::Root,
+    bin: &mut Bin<'a>,
+    local: &'a [u32],
+    values: &'a [Vec3],
+    count: usize,
+    bounds: Option<(Value, Value)>,
+) -> json::Index<json::Accessor> {
+    let f32s = json::accessor::ComponentType::F32;
+    let vec3 = json::accessor::Type::Vec3;
     let index_view = bin.view(root, ViewData::U32s(local), None);
     let value_view = bin.view(root, ViewData::Vec3s(values), None);
     let a = accessor(root, None, count, f32s, vec3, bounds);

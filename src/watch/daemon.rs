@@ -313,6 +313,7 @@ impl<'a> Daemon<'a> {
             out: self.out.join(&lineage.name),
             jobs: self.options.jobs,
             progress: false,
+            ..Default::default()
         };
         // The same lock as `kindred run`: a manual run of this output waits.
         let claim = match Claim::take(&options.out, lineage, &mut |m| log(&format!("{name}: {m}")))

@@ -424,7 +424,7 @@ fn limit_toml_file_size() {
         .open(&path)
         .expect("open");
     // A sparse file: the size is checked before anything is read.
-    file.set_len(kindred::config::MAX_TOML_BYTES + 1)
+    file.set_len(kindred::config::MAX_LINEAGE_BYTES + 1)
         .expect("set_len");
     expect_generated_failure("generated_toml_too_big", &tmp, &path, LINEAGE);
 }

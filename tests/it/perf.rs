@@ -37,6 +37,7 @@ fn output_with_jobs(relative: &str, jobs: usize, scratch: &Path) -> BTreeMap<Pat
         out: out.clone(),
         jobs: Some(jobs),
         progress: false,
+        ..Default::default()
     };
     let report = build(&lineage, &model, &options).expect("build succeeds");
     assert_eq!(report.reused, 0, "a fresh folder reuses nothing");

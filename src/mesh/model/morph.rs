@@ -42,6 +42,13 @@ pub enum Key {
     Male,
     /// A body variant's displacement from its own sex's average.
     Body(u32),
+    /// Normals only (where normals are recomputed): how a body variant's
+    /// recomputed normals differ on the male average from on the female one.
+    BodyMale(u32),
+    /// Normals only (where normals are recomputed): a founder's own normals
+    /// (from its file) minus those recomputed on its mesh; weight 1 for the
+    /// founders of the variant only.
+    Founder(u32),
     /// In local zone `zone`, allele variant `allele`'s feature in place of
     /// body variant `body`'s (`None` without a `rest` gene), on the spheres
     /// of sex slot `sex` (`landmark` expression only).
@@ -184,8 +191,12 @@ impl Model {
             .global
             .map(|g| self.mix(shapes, alleles, g))
             .unwrap_or_default();
+        let recomputed = !self.linear_normals();
         for &(b, x) in &body {
             add(&mut terms, Key::Body(b as u32), x);
+            if recomputed && sex == Sex::Male {
+                add(&mut terms, Key::BodyMale(b as u32), x);
+            }
         }
         let landmark = self.expression == ExpressionModel::Landmark;
         let sex_slot = landmark.then_some(slot(sex) as u8);
@@ -221,10 +232,18 @@ impl Model {
     /// variant's displacement.
     pub fn founder_morph_weights(&self, founder: usize, sex: Sex) -> Vec<(Key, f32)> {
         let mut terms = Vec::new();
+        let b = self.variant[founder];
         if sex == Sex::Male {
             terms.push((Key::Male, 1.0));
         }
-        terms.push((Key::Body(self.variant[founder]), 1.0));
+        terms.push((Key::Body(b), 1.0));
+        if !self.linear_normals() {
+            if sex == Sex::Male {
+                terms.push((Key::BodyMale(b), 1.0));
+            }
+            terms.push((Key::Founder(b), 1.0));
+        }
+        terms.sort_by_key(|t| t.0);
         terms
     }
 
@@ -242,6 +261,8 @@ impl Model {
         match key {
             Key::Male => "male".into(),
             Key::Body(b) => format!("body:{}", variant(b)),
+            Key::BodyMale(b) => format!("body:{}@male normals", variant(b)),
+            Key::Founder(b) => format!("founder:{} normals", variant(b)),
             Key::Swap {
                 zone,
                 body,
@@ -260,36 +281,31 @@ impl Model {
         }
     }
 
+    /// Whether normals are blended linearly (so normal targets are exact).
+    fn linear_normals(&self) -> bool {
+        self.expression == ExpressionModel::Region && self.normals == NormalModel::Blend
+    }
+
     /// Builds the base and one target per key.
     pub fn morphs(&self, keys: &BTreeSet<Key>) -> Morphs {
-        let n = self.vertex_count();
         let base = self.averages[0].clone();
-        let linear_normals =
-            self.expression == ExpressionModel::Region && self.normals == NormalModel::Blend;
+        let linear = self.linear_normals();
         let mut base_normals = Vec::new();
-        if linear_normals {
+        if linear {
             base_normals.clone_from(&self.average_normals[0]);
         } else {
             recompute(&self.topology, &base, &self.welds, &mut base_normals);
         }
         let mut scratch = Vec::new();
-        let mut moved = Vec::new();
         let targets = keys
             .iter()
             .map(|&key| {
                 let (positions, normals) = self.target(key);
-                let normals = if linear_normals {
+                let normals = if linear {
                     normals
                 } else {
-                    // The change this target alone makes to the base's
-                    // recomputed normals.
-                    moved.clone_from(&base);
-                    positions.add_to(1.0, &mut moved);
-                    recompute(&self.topology, &moved, &self.welds, &mut scratch);
-                    let delta = scratch.iter().zip(&base_normals).map(|(a, b)| *a - *b);
-                    Delta::compact(delta.collect())
+                    self.recomputed_normals(key, &positions, &mut scratch)
                 };
-                debug_assert!(positions.indices.is_some() || positions.values.len() == n);
                 Target {
                     key,
                     positions,
@@ -302,6 +318,84 @@ impl Model {
             base_normals,
             targets,
         }
+    }
+
+    /// Recomputed normals of `positions`.
+    fn normals_of(&self, positions: &[Vec3], out: &mut Vec<Vec3>) -> Vec<Vec3> {
+        recompute(&self.topology, positions, &self.welds, out);
+        out.clone()
+    }
+
+    /// Where normals are recomputed, a target's normal delta is the change
+    /// it makes to the recomputed normals of the mesh it mostly applies to:
+    /// the averages for `male`, the body variant on each average for
+    /// `body`, the body variant's own mesh (or the average without a `rest`
+    /// gene) for a zone's swap. So a founder, and a child of one body
+    /// founder, get exact normals where no zone is swapped, and a swap's
+    /// normals are linearised around the right body.
+    fn recomputed_normals(&self, key: Key, positions: &Delta, scratch: &mut Vec<Vec3>) -> Delta {
+        let shifted = |p: &[Vec3], d: &[Vec3]| -> Vec<Vec3> {
+            p.iter().zip(d).map(|(a, b)| *a + *b).collect()
+        };
+        let minus = |a: Vec<Vec3>, b: Vec<Vec3>| -> Vec<Vec3> {
+            a.iter().zip(&b).map(|(a, b)| *a - *b).collect()
+        };
+        let on_average = |s: usize, b: usize, scratch: &mut Vec<Vec3>| -> Vec<Vec3> {
+            let body = shifted(&self.averages[s], &self.displacements[b]);
+            minus(
+                self.normals_of(&body, scratch),
+                self.normals_of(&self.averages[s], scratch),
+            )
+        };
+        let values = match key {
+            Key::Male => minus(
+                self.normals_of(&self.averages[1], scratch),
+                self.normals_of(&self.averages[0], scratch),
+            ),
+            Key::Body(b) => on_average(0, b as usize, scratch),
+            Key::BodyMale(b) => minus(
+                on_average(1, b as usize, scratch),
+                on_average(0, b as usize, scratch),
+            ),
+            Key::Founder(b) => {
+                let own = self.variant_mesh(b as usize);
+                let s = self.variant_sex(b as usize);
+                let body = shifted(&self.averages[s], &self.displacements[b as usize]);
+                minus(own.1.clone(), self.normals_of(&body, scratch))
+            }
+            Key::Swap { body, sex, .. } => {
+                let around: Vec<Vec3> = match (body, sex) {
+                    (Some(b), None) => self.variant_mesh(b as usize).0.clone(),
+                    (Some(b), Some(s)) => shifted(
+                        &self.averages[usize::from(s)],
+                        &self.displacements[b as usize],
+                    ),
+                    (None, s) => self.averages[usize::from(s.unwrap_or(0))].clone(),
+                };
+                let mut moved = around.clone();
+                positions.add_to(1.0, &mut moved);
+                minus(
+                    self.normals_of(&moved, scratch),
+                    self.normals_of(&around, scratch),
+                )
+            }
+        };
+        Delta::compact(values)
+    }
+
+    /// A variant's mesh (positions and normals as its founders have them).
+    fn variant_mesh(&self, b: usize) -> &(Vec<Vec3>, Vec<Vec3>) {
+        let f = self
+            .variant
+            .iter()
+            .position(|&v| v as usize == b)
+            .unwrap_or(0);
+        &self.meshes[self.founder_mesh[f] as usize]
+    }
+
+    /// A variant's sex slot.
+    fn variant_sex(&self, b: usize) -> usize {
+        usize::from(self.variant_sex[b])
     }
 
     /// One target's position deltas and its linear normal deltas (used in
@@ -322,6 +416,18 @@ impl Model {
             Key::Body(b) => (
                 dense(self.displacements[b as usize].clone()),
                 dense(self.normal_deltas[b as usize].clone()),
+            ),
+            // Normal-only targets: their normals come from
+            // `recomputed_normals`.
+            Key::BodyMale(_) | Key::Founder(_) => (
+                Delta {
+                    indices: Some(Vec::new()),
+                    values: Vec::new(),
+                },
+                Delta {
+                    indices: Some(Vec::new()),
+                    values: Vec::new(),
+                },
             ),
             Key::Swap {
                 zone,

@@ -1,0 +1,102 @@
+//! Building a lineage's output folder as a crowd pack (`--pack`): the pack
+//! GLBs (`pack/part-NNNNN.glb`), the manifest (each individual's `mesh` is
+//! its part) and an empty fingerprint state (packs are written whole).
+
+use std::time::Instant;
+
+use rayon::prelude::*;
+
+use super::writer::{Part, node};
+use super::{Pack, part_count, part_path, part_range};
+use crate::build::{
+    BuildOptions, BuildReport, details, progress_bar, worker_threads, write_manifest,
+};
+use crate::claim::Claim;
+use crate::error::{Error, Result};
+use crate::fingerprint::{self, STATE};
+use crate::layout::layout;
+use crate::lineage::Lineage;
+use crate::mesh::model::Model;
+use crate::output::Staging;
+
+/// Individuals formatted per parallel task: enough to amortise the task,
+/// few enough to keep both cores busy.
+const CHUNK: usize = 1024;
+
+/// One individual, formatted: its material colours and its node's JSON.
+type Formatted = (Vec<(usize, [f32; 4])>, String);
+
+/// Builds the pack of a lineage into an output folder already claimed.
+pub fn build_claimed(
+    lineage: &Lineage,
+    model: &Model,
+    claim: &Claim,
+    options: &BuildOptions,
+) -> Result<BuildReport> {
+    let started = Instant::now();
+    let threads = worker_threads(options.jobs)?;
+    let pool = rayon::ThreadPoolBuilder::new()
+        .num_threads(threads)
+        .build()
+        .map_err(|e| Error::System(format!("cannot start {threads} worker threads: {e}")))?;
+    let family = lineage.breed();
+    let positions = layout(&lineage.pedigree);
+    let staging = Staging::begin(claim)?;
+    let folder = staging.dir().join("pack");
+    std::fs::create_dir(&folder).map_err(|e| Error::io("create", &folder, e))?;
+    // A pack has no GLB per individual.
+    let individuals = staging.dir().join("individuals");
+    std::fs::remove_dir(&individuals).map_err(|e| Error::io("remove", &individuals, e))?;
+    let count = lineage.pedigree.persons.len();
+    let bar = progress_bar(options.progress, count as u64);
+    pool.install(|| -> Result<()> {
+        let pack = Pack::new(lineage, model, &family);
+        let mut bytes = Vec::new();
+        for k in 0..part_count(count) {
+            let range = part_range(count, k);
+            let chunks: Vec<Vec<Formatted>> = range
+                .step_by(CHUNK)
+                .collect::<Vec<_>>()
+                .into_par_iter()
+                .map(|start| {
+                    let end = (start + CHUNK).min(part_range(count, k).end);
+                    (start..end)
+                        .map(|p| {
+                            let d = details(lineage, model, &family, p);
+                            let weights = pack.weights(lineage, model, &family, p);
+                            let id = &lineage.pedigree.persons[p].id;
+                            (d.colours, node(id, &weights, &d.extras))
+                        })
+                        .collect()
+                })
+                .collect();
+            let mut part = Part::default();
+            for (colours, text) in chunks.iter().flatten() {
+                part.add(colours, text);
+            }
+            drop(chunks);
+            part.write(&model.topology, &pack.morphs, &pack.names, &mut bytes);
+            staging.write(&part_path(k), &bytes)?;
+            if let Some(b) = &bar {
+                b.inc(part.len() as u64);
+            }
+        }
+        Ok(())
+    })?;
+    if let Some(b) = &bar {
+        b.finish_and_clear();
+    }
+    let ids = (0..count).map(|p| (p, lineage.pedigree.persons[p].id.as_str()));
+    let mesh = |p: usize, _: &str| part_path(p / super::PART_SIZE);
+    write_manifest(lineage, &family, ids, &positions, &staging, &mesh)?;
+    staging.write(STATE, &fingerprint::state(std::iter::empty()))?;
+    staging.commit()?;
+    Ok(BuildReport {
+        lineage: lineage.name.clone(),
+        individuals: count,
+        written: count,
+        reused: 0,
+        seconds: started.elapsed().as_secs_f64(),
+        warnings: Vec::new(),
+    })
+}

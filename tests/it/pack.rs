@@ -1,0 +1,288 @@
+//! Crowd packs: every individual evaluated from the pack (base + Σ weight ×
+//! target, as an engine does) equals its own expression within 1e-5 of the
+//! bounding-box diagonal, in both expression modes, with blended normals,
+//! on founders moved apart, and read back from the GLB files `kindred run
+//! --pack` writes (checked against the GLBs of a plain `kindred run`, and by
+//! the Khronos validator).
+
+use std::path::Path;
+use std::process::Command;
+
+use glam::{Quat, Vec3};
+use kindred::lineage::Lineage;
+use kindred::mesh::MeshFile;
+use kindred::mesh::assets::{load_assets, model};
+use kindred::mesh::regions::bounding_diagonal;
+use kindred::pack::{Pack, terms};
+use serde_json::Value;
+
+use crate::support::{kindred, lineage_str, read, root};
+
+/// The largest position deviation allowed, as a share of the diagonal.
+const TOLERANCE: f32 = 1e-5;
+
+/// Worst deviations over a lineage: positions (share of the diagonal) and
+/// normals (1 − cos of the angle).
+#[derive(Debug, Default)]
+struct Worst {
+    position: f32,
+    normal: f32,
+    /// Share of (individual, vertex) whose normal is more than 5° off.
+    off_5_degrees: f64,
+    /// Mean angle between pack and expressed normals, in degrees.
+    mean_degrees: f64,
+}
+
+fn variant(relative: &str, mode: &str, normals: &str) -> Lineage {
+    let text = read(relative);
+    assert!(text.contains("expression = \"region\""), "{relative}");
+    let text = text.replacen(
+        "expression = \"region\"",
+        &format!("expression = \"{mode}\"\nnormals = \"{normals}\""),
+        1,
+    );
+    lineage_str(relative, &text)
+}
+
+/// A founder moved, turned and scaled (as in surface.rs's stress lineage).
+fn displaced(founder: &MeshFile, k: usize) -> MeshFile {
+    let t = k as f32 + 1.0;
+    let shift = Vec3::new(
+        0.04 * (t * 1.7).sin(),
+        0.05 * (t * 2.3).cos(),
+        0.03 * t.sin(),
+    );
+    let turn = Quat::from_euler(
+        glam::EulerRot::YXZ,
+        (4.0 * (t * 1.3).sin()).to_radians(),
+        (3.0 * (t * 0.7).cos()).to_radians(),
+        0.0,
+    );
+    let scale = 1.0 + 0.04 * (t * 2.9).sin();
+    let mut m = founder.clone();
+    for p in &mut m.positions {
+        *p = turn * (*p * scale) + shift;
+    }
+    if let Some(normals) = &mut m.normals {
+        for n in normals {
+            *n = turn * *n;
+        }
+    }
+    m
+}
+
+/// Evaluates everyone from the pack and compares with `express` (or the
+/// founder's own mesh).
+fn compare(l: &Lineage, stress: bool) -> (Worst, usize) {
+    let mut assets = load_assets(l).unwrap_or_else(|p| panic!("{:?}", p[0].problem));
+    if stress {
+        assets.meshes = assets
+            .meshes
+            .iter()
+            .enumerate()
+            .map(|(k, f)| displaced(f, k))
+            .collect();
+    }
+    let m = model(l, &assets).unwrap_or_else(|e| panic!("model: {e}"));
+    let family = l.breed();
+    let pack = Pack::new(l, &m, &family);
+    let diagonal = bounding_diagonal(m.average(kindred::genetics::Sex::Female));
+    let (mut pos, mut nor, mut ep, mut en) = (Vec::new(), Vec::new(), Vec::new(), Vec::new());
+    let mut worst = Worst::default();
+    let (mut sum_degrees, mut off, mut seen) = (0f64, 0u64, 0u64);
+    for p in 0..l.pedigree.persons.len() {
+        let weights = pack
+            .morphs
+            .weights(&terms(l, &m, &family, p))
+            .expect("every key has a target");
+        pack.morphs.evaluate(&weights, &mut ep, &mut en);
+        let (want_p, want_n): (&[Vec3], &[Vec3]) = if l.pedigree.is_founder(p) {
+            m.founder(p)
+        } else {
+            let ph = kindred::describe::express(l, &family.genotypes[p]);
+            m.express(ph.sex, &ph.shapes, &l.alleles, &mut pos, &mut nor);
+            (&pos, &nor)
+        };
+        for (a, b) in ep.iter().zip(want_p) {
+            worst.position = worst.position.max(a.distance(*b) / diagonal);
+        }
+        for (a, b) in en.iter().zip(want_n) {
+            assert!(
+                a.is_finite() && b.is_finite(),
+                "normal of person {p}: pack {a}, expressed {b}"
+            );
+            let cos = a.dot(*b).clamp(-1.0, 1.0);
+            worst.normal = worst.normal.max(1.0 - cos);
+            let degrees = f64::from(cos).acos().to_degrees();
+            sum_degrees += degrees;
+            off += u64::from(degrees > 5.0);
+            seen += 1;
+        }
+    }
+    worst.off_5_degrees = off as f64 / seen as f64;
+    worst.mean_degrees = sum_degrees / seen as f64;
+    (worst, pack.morphs.targets.len())
+}
+
+fn check(relative: &str, mode: &str, normals: &str, stress: bool) -> Worst {
+    let l = variant(relative, mode, normals);
+    let (worst, targets) = compare(&l, stress);
+    eprintln!("{relative} {mode} {normals} stress={stress}: {targets} targets, {worst:?}");
+    assert!(
+        worst.position <= TOLERANCE,
+        "{relative} ({mode}, {normals}): a pack position is {} of the diagonal off its expression",
+        worst.position
+    );
+    if normals == "recompute" {
+        // Recomputed normals are not linear in the weights: per-target
+        // normal deltas approximate them. Measured (docs/pack.md): a mean of
+        // 0.11°–0.34° and 0.3–1.5 % of vertices more than 5° off, at folds.
+        assert!(
+            worst.mean_degrees < 0.5 && worst.off_5_degrees < 0.02,
+            "{relative} ({mode}): normals {worst:?}"
+        );
+    }
+    worst
+}
+
+#[test]
+fn pack_positions_equal_expression_for_case1_in_region_mode() {
+    check("examples/case1.toml", "region", "recompute", false);
+}
+
+#[test]
+fn pack_positions_equal_expression_for_case2_in_region_mode() {
+    check("examples/case2.toml", "region", "recompute", false);
+}
+
+#[test]
+fn pack_positions_equal_expression_in_landmark_mode() {
+    check("examples/case1.toml", "landmark", "recompute", false);
+    check("examples/case2.toml", "landmark", "recompute", false);
+}
+
+#[test]
+fn pack_blended_normals_equal_expression() {
+    let w = check("examples/case1.toml", "region", "blend", false);
+    assert!(w.normal < 1e-5, "blended normals are linear: {w:?}");
+}
+
+#[test]
+fn pack_equals_expression_on_founders_moved_apart() {
+    check("examples/case1.toml", "region", "recompute", true);
+    check("examples/case1.toml", "landmark", "recompute", true);
+}
+
+/// Positions of every primitive of a node's mesh evaluated from a GLB, as an
+/// engine does: `base + Σ weight × target` (sparse accessors decoded by the
+/// `gltf` crate).
+fn evaluate_node(node: &gltf::Node<'_>, buffers: &[gltf::buffer::Data]) -> Vec<Vec3> {
+    let mesh = node.mesh().expect("node has a mesh");
+    let weights = node.weights().expect("node has weights").to_vec();
+    let mut out = Vec::new();
+    for prim in mesh.primitives() {
+        let reader = prim.reader(|b| Some(&buffers[b.index()]));
+        let mut positions: Vec<Vec3> = reader
+            .read_positions()
+            .expect("positions")
+            .map(Vec3::from)
+            .collect();
+        let targets: Vec<_> = reader.read_morph_targets().collect();
+        assert_eq!(targets.len(), weights.len(), "one weight per target");
+        for ((p, _, _), w) in targets.into_iter().zip(&weights) {
+            if *w == 0.0 {
+                continue;
+            }
+            for (v, d) in positions.iter_mut().zip(p.expect("position target")) {
+                *v += Vec3::from(d) * *w;
+            }
+        }
+        out.extend(positions);
+    }
+    out
+}
+
+#[test]
+fn packs_written_by_run_equal_the_individual_glbs_and_pass_the_validator() {
+    let dir = tempfile::tempdir().expect("tempdir");
+    for case in ["case1", "case2"] {
+        let lineage = format!("examples/{case}.toml");
+        let glbs = dir.path().join(format!("{case}-glb"));
+        let packed = dir.path().join(format!("{case}-pack"));
+        let r = kindred(&[
+            "run",
+            &lineage,
+            "--quiet",
+            "--out",
+            glbs.to_str().expect("utf-8"),
+        ]);
+        assert_eq!(r.code, 0, "{}", r.stderr);
+        let r = kindred(&[
+            "run",
+            &lineage,
+            "--quiet",
+            "--pack",
+            "--out",
+            packed.to_str().expect("utf-8"),
+        ]);
+        assert_eq!(r.code, 0, "{}", r.stderr);
+        assert!(
+            !packed.join("individuals").exists(),
+            "a pack has no individuals/"
+        );
+
+        let manifest: Value = serde_json::from_str(
+            &std::fs::read_to_string(packed.join("manifest.json")).expect("manifest"),
+        )
+        .expect("manifest JSON");
+        let people = manifest["individuals"].as_array().expect("individuals");
+        let file = packed.join("pack/part-00000.glb");
+        let bytes = std::fs::read(&file).expect("pack");
+        let (doc, buffers, _) = gltf::import_slice(&bytes).expect("the pack reads back");
+        let nodes: Vec<gltf::Node<'_>> = doc.nodes().collect();
+        assert_eq!(nodes.len(), people.len(), "one node per individual");
+        let names = doc
+            .meshes()
+            .next()
+            .and_then(|m| m.extras().as_ref().map(|e| e.get().to_string()));
+        assert!(names.is_some_and(|n| n.contains("targetNames") && n.contains("\"male\"")));
+
+        let mut worst = 0f32;
+        for (node, person) in nodes.iter().zip(people) {
+            let id = person["id"].as_str().expect("id");
+            assert_eq!(node.name(), Some(id), "nodes in manifest order");
+            assert_eq!(person["mesh"], "pack/part-00000.glb");
+            let extras: Value = serde_json::from_str(node.extras().as_ref().expect("extras").get())
+                .expect("extras JSON");
+            assert_eq!(extras["kindred"]["id"], id);
+            let own = kindred::mesh::glb::read_file(&glbs.join(format!("individuals/{id}.glb")))
+                .expect("its own GLB");
+            let diagonal = bounding_diagonal(&own.positions);
+            let evaluated = evaluate_node(node, &buffers);
+            assert_eq!(evaluated.len(), own.positions.len());
+            for (a, b) in evaluated.iter().zip(&own.positions) {
+                worst = worst.max(a.distance(*b) / diagonal);
+            }
+        }
+        eprintln!(
+            "{case}: pack {} bytes, worst deviation {worst:e} of the diagonal",
+            bytes.len()
+        );
+        assert!(worst <= TOLERANCE, "{case}: {worst}");
+        validate(&file);
+    }
+}
+
+fn validate(file: &Path) {
+    let output = Command::new("node")
+        .current_dir(root())
+        .arg("tests/validator/validate.mjs")
+        .arg(file)
+        .output()
+        .expect("node runs (run scripts/setup.sh)");
+    let stdout = String::from_utf8_lossy(&output.stdout);
+    let report: Value = serde_json::from_str(stdout.trim()).expect("one JSON line");
+    assert_eq!(report["errors"], 0, "validator: {report}");
+    assert_eq!(report["warnings"], 0, "validator: {report}");
+    assert_eq!(output.status.code(), Some(0), "{stdout}");
+}
