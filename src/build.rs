@@ -28,6 +28,7 @@ use crate::mesh::colours::material_colours;
 use crate::mesh::glb::{self, GlbContent};
 use crate::mesh::model::Model;
 use crate::output::Staging;
+use crate::shard::{self, Shard};
 
 /// How to build.
 #[derive(Clone, Debug, Default)]
@@ -40,6 +41,8 @@ pub struct BuildOptions {
     pub progress: bool,
     /// One GLB per individual, or a crowd pack ([`crate::pack`]).
     pub format: OutputFormat,
+    /// Write only this shard's part of the output ([`crate::shard`]).
+    pub shard: Option<Shard>,
 }
 
 /// What a build writes per individual.
@@ -132,6 +135,9 @@ pub fn build_claimed(
             .map_init(
                 || (Vec::new(), Vec::new(), Vec::new()),
                 |(pos, nor, bytes), job| {
+                    if options.shard.is_some_and(|s| !s.owns(job.person)) {
+                        return Ok(false);
+                    }
                     let relative = mesh_path(job.id);
                     let reused =
                         previous.get(job.id) == Some(&job.fingerprint) && staging.reuse(&relative);
@@ -162,11 +168,21 @@ pub fn build_claimed(
     })?;
     let state = fingerprint::state(jobs.iter().map(|j| (j.id, j.fingerprint)));
     staging.write(STATE, &state)?;
+    let mut written = jobs.len() - reused;
+    if let Some(s) = options.shard {
+        let mine: Vec<String> = jobs
+            .iter()
+            .filter(|j| s.owns(j.person))
+            .map(|j| mesh_path(j.id))
+            .collect();
+        written = mine.len() - reused;
+        shard::write_record(&staging, &lineage.name, lineage.seed, s, &mine)?;
+    }
     staging.commit()?;
     Ok(BuildReport {
         lineage: lineage.name.clone(),
         individuals: jobs.len(),
-        written: jobs.len() - reused,
+        written,
         reused,
         seconds: started.elapsed().as_secs_f64(),
         warnings: Vec::new(),

@@ -81,6 +81,39 @@ impl Claim {
         })
     }
 
+    /// Claims `out` for `kindred merge` of shard folders of `lineage`: the
+    /// same ownership, read-only check and lock as [`Claim::take`], with
+    /// the shard folders (the merge's inputs) refused as, or inside, the
+    /// output instead of the lineage's files.
+    pub fn take_for_merge(
+        out: &Path,
+        lineage: &str,
+        sources: &[PathBuf],
+        waiting: &mut dyn FnMut(&str),
+    ) -> Result<Claim> {
+        let target = resolve(out)?;
+        for source in sources {
+            let source = fs::canonicalize(source).unwrap_or_else(|_| absolute(source));
+            if source.starts_with(&target) || target.starts_with(&source) {
+                return Err(Error::Usage(format!(
+                    "the output {} is or holds the shard folder {}; merge into a folder of its own",
+                    out.display(),
+                    source.display()
+                )));
+            }
+        }
+        refuse_read_only(out, &target)?;
+        let lock = lock(&target, waiting)?;
+        restore_aside(&target)?;
+        check_owned(out, &target)?;
+        remove_stale(&target);
+        Ok(Claim {
+            target,
+            lineage: lineage.to_string(),
+            _lock: lock,
+        })
+    }
+
     /// The folder to replace (absolute; a symlink's target).
     pub fn target(&self) -> &Path {
         &self.target
@@ -354,7 +387,7 @@ fn foreign_file(target: &Path, names: &[String]) -> Result<Option<String>> {
         let path = target.join(name);
         let meta = fs::symlink_metadata(&path).map_err(|e| Error::io("read", &path, e))?;
         let ours = match name.as_str() {
-            MARKER | MANIFEST | STATE => meta.is_file(),
+            MARKER | MANIFEST | STATE | crate::shard::RECORD => meta.is_file(),
             "individuals" | "pack" => meta.is_dir(),
             _ => false,
         };

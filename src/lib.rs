@@ -13,6 +13,7 @@
 //!   lock of its output folder, and its atomic swap;
 //! - [`describe`]: how genotypes and phenotypes are named in outputs;
 //! - [`pack`]: crowd packs (one shared mesh, morph weights per individual);
+//! - [`shard`]: sharded runs and their merge;
 //! - [`commands`]: the subcommands over validated options;
 //! - [`watch`]: the drop-folder daemon.
 
@@ -34,6 +35,7 @@ pub mod output;
 pub mod pack;
 pub mod paths;
 pub mod seed;
+pub mod shard;
 pub mod watch;
 
 pub use error::{Error, Result};

@@ -50,6 +50,22 @@ enum Command {
         /// one node per individual with its weights) instead of one GLB per individual.
         #[arg(long)]
         pack: bool,
+        /// Write only shard K of N (0-based, e.g. 0/4 … 3/4): every N-th individual
+        /// (or pack part), the whole manifest, and a shard record; join shards with `merge`.
+        #[arg(long, value_name = "K/N")]
+        shard: Option<String>,
+    },
+    /// Join the folders of `run --shard K/N` (all N of one run) into the output of the unsharded run.
+    Merge {
+        /// The shard folders, in any order.
+        #[arg(required = true)]
+        shards: Vec<PathBuf>,
+        /// The merged output folder.
+        #[arg(long)]
+        out: PathBuf,
+        /// No summary line.
+        #[arg(long, short)]
+        quiet: bool,
     },
     /// Import a run's output into Blender as a family tree (.blend, optional PNG preview and head portraits).
     Tree {
@@ -177,14 +193,26 @@ fn run_cli() -> ExitCode {
             quiet,
             allow_outside,
             pack,
+            shard,
         } => run(
             &lineage,
             out,
             jobs,
             quiet,
-            pack,
+            (pack, shard),
             &load_options(allow_outside),
         ),
+        Command::Merge { shards, out, quiet } => kindred::shard::merge(&shards, &out).map(|r| {
+            if !quiet {
+                eprintln!(
+                    "{}: {} shards, {} files merged into {}",
+                    r.lineage,
+                    r.shards,
+                    r.files,
+                    out.display()
+                );
+            }
+        }),
         Command::Tree {
             output,
             blend,
@@ -276,10 +304,14 @@ fn run(
     out: Option<PathBuf>,
     jobs: Option<usize>,
     quiet: bool,
-    pack: bool,
+    (pack, shard): (bool, Option<String>),
     load: &config::LoadOptions,
 ) -> kindred::Result<()> {
     kindred::build::worker_threads(jobs)?;
+    let shard = shard
+        .as_deref()
+        .map(kindred::shard::Shard::parse)
+        .transpose()?;
     let lineage = config::load_with(path, load)?;
     let out = out.unwrap_or_else(|| commands::default_out(&lineage));
     let options = kindred::build::BuildOptions {
@@ -291,6 +323,7 @@ fn run(
         } else {
             kindred::build::OutputFormat::Glb
         },
+        shard,
     };
     let report = commands::run_lineage(&lineage, &options)?;
     for w in &report.warnings {

@@ -53,6 +53,9 @@ pub fn build_claimed(
         let pack = Pack::new(lineage, model, &family);
         let mut bytes = Vec::new();
         for k in 0..part_count(count) {
+            if options.shard.is_some_and(|s| !s.owns(k)) {
+                continue;
+            }
             let range = part_range(count, k);
             let chunks: Vec<Vec<Formatted>> = range
                 .step_by(CHUNK)
@@ -90,11 +93,18 @@ pub fn build_claimed(
     let mesh = |p: usize, _: &str| part_path(p / super::PART_SIZE);
     write_manifest(lineage, &family, ids, &positions, &staging, &mesh)?;
     staging.write(STATE, &fingerprint::state(std::iter::empty()))?;
+    let mut written = count;
+    if let Some(s) = options.shard {
+        let parts: Vec<usize> = (0..part_count(count)).filter(|&k| s.owns(k)).collect();
+        written = parts.iter().map(|&k| part_range(count, k).len()).sum();
+        let files: Vec<String> = parts.into_iter().map(part_path).collect();
+        crate::shard::write_record(&staging, &lineage.name, lineage.seed, s, &files)?;
+    }
     staging.commit()?;
     Ok(BuildReport {
         lineage: lineage.name.clone(),
         individuals: count,
-        written: count,
+        written,
         reused: 0,
         seconds: started.elapsed().as_secs_f64(),
         warnings: Vec::new(),

@@ -12,6 +12,7 @@ mod ownership;
 mod pack;
 mod perf;
 mod run;
+mod shard;
 mod support;
 mod surface;
 mod tree;
