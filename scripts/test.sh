@@ -17,5 +17,5 @@ echo "[test] cargo test"
 cargo test --locked --all-targets
 echo "[test] cargo build --release (for the Blender tests)"
 cargo build --release --locked --bin kindred
-echo "[test] Blender scripts (Debian Blender and PyPI bpy)"
-.venv/bin/python -m pytest -q tests/blender
+echo "[test] Blender scripts (Debian Blender and PyPI bpy), Ray shards (local cluster)"
+.venv/bin/python -m pytest -q tests/blender tests/ray

@@ -1,0 +1,117 @@
+#!/usr/bin/env python3
+"""Runs a kindred lineage on a Ray cluster: one task per shard, then a merge.
+
+Usage:
+  scripts/ray_run.py LINEAGE --out DIR --shards N [--pack] [--kindred PATH]
+                     [--address ADDR] [--num-cpus C] [--kill-shard K]
+
+Each task runs `kindred run LINEAGE --shard K/N --out DIR.shards/shard-K`
+(the shard folders sit beside DIR, on a file system every node shares); when
+every task has succeeded the driver runs `kindred merge` of the N folders
+into DIR, which is then byte-identical to `kindred run LINEAGE --out DIR`.
+A task whose worker dies is retried by Ray (`max_retries`); a shard is
+written whole or not at all, so a retry simply writes it again.
+
+--address joins a running cluster (default: start a local one with
+--num-cpus CPUs). --kill-shard K is for testing: the first attempt of shard
+K starts kindred, SIGKILLs it mid-way and kills its own worker process, so
+that Ray retries the task. The driver prints one JSON line: the attempts per
+shard and the merge's output.
+"""
+
+import argparse
+import json
+import os
+import signal
+import subprocess
+import sys
+import time
+
+import ray
+
+ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+
+
+@ray.remote(max_retries=3)
+def shard_task(kindred, lineage, k, n, out, pack, kill_marker):
+    """Writes shard k of n into `out`; returns (k, attempt number)."""
+    attempts_file = out + ".attempts"
+    attempt = 1
+    if os.path.exists(attempts_file):
+        with open(attempts_file) as f:
+            attempt = int(f.read().strip() or "0") + 1
+    with open(attempts_file, "w") as f:
+        f.write(str(attempt))
+    cmd = [kindred, "run", lineage, "--quiet", "--shard", f"{k}/{n}", "--out", out]
+    if pack:
+        cmd.append("--pack")
+    if kill_marker and not os.path.exists(kill_marker):
+        # First attempt of the shard under test: kill kindred mid-way, then
+        # this worker, as a lost node would.
+        with open(kill_marker, "w") as f:
+            f.write(str(os.getpid()))
+        child = subprocess.Popen(cmd)
+        time.sleep(0.5)
+        child.send_signal(signal.SIGKILL)
+        child.wait()
+        os._exit(1)
+    done = subprocess.run(cmd, capture_output=True, text=True)
+    if done.returncode != 0:
+        raise RuntimeError(f"shard {k}/{n} failed ({done.returncode}): {done.stderr}")
+    return k, attempt
+
+
+def main(argv):
+    parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    parser.add_argument("lineage")
+    parser.add_argument("--out", required=True)
+    parser.add_argument("--shards", type=int, required=True)
+    parser.add_argument("--pack", action="store_true")
+    parser.add_argument("--kindred", default=os.path.join(ROOT, "target/release/kindred"))
+    parser.add_argument("--address", default=None)
+    parser.add_argument("--num-cpus", type=int, default=2)
+    parser.add_argument("--kill-shard", type=int, default=None)
+    args = parser.parse_args(argv)
+    if args.shards < 1:
+        parser.error("--shards must be at least 1")
+    if args.kill_shard is not None and not 0 <= args.kill_shard < args.shards:
+        parser.error("--kill-shard must be a shard index, 0 <= K < N")
+
+    out = os.path.abspath(args.out)
+    shard_root = out + ".shards"
+    os.makedirs(shard_root, exist_ok=True)
+    lineage = os.path.abspath(args.lineage)
+    kindred = os.path.abspath(args.kindred)
+    if args.address:
+        ray.init(address=args.address)
+    else:
+        ray.init(num_cpus=args.num_cpus, include_dashboard=False)
+    dirs = [os.path.join(shard_root, f"shard-{k}") for k in range(args.shards)]
+    for d in dirs:
+        if os.path.exists(d + ".attempts"):
+            os.remove(d + ".attempts")
+    kill_marker = None
+    if args.kill_shard is not None:
+        kill_marker = dirs[args.kill_shard] + ".killed"
+        if os.path.exists(kill_marker):
+            os.remove(kill_marker)
+    tasks = [
+        shard_task.remote(
+            kindred, lineage, k, args.shards, dirs[k], args.pack,
+            kill_marker if k == args.kill_shard else None,
+        )
+        for k in range(args.shards)
+    ]
+    attempts = dict(ray.get(tasks))
+    ray.shutdown()
+    merge = subprocess.run(
+        [kindred, "merge", "--quiet", "--out", out, *dirs], capture_output=True, text=True
+    )
+    if merge.returncode != 0:
+        raise RuntimeError(f"kindred merge failed ({merge.returncode}): {merge.stderr}")
+    print(json.dumps({"out": out, "shards": args.shards, "attempts": {str(k): a for k, a in sorted(attempts.items())}}))
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main(sys.argv[1:]))
