@@ -136,7 +136,7 @@ fn check(relative: &str, mode: &str, normals: &str, stress: bool) -> Worst {
     if normals == "recompute" {
         // Recomputed normals are not linear in the weights: per-target
         // normal deltas approximate them. Measured (docs/pack.md): a mean of
-        // 0.11°–0.34° and 0.3–1.5 % of vertices more than 5° off, at folds.
+        // 0.11°–0.42° and 0.3–1.6 % of vertices more than 5° off, at folds.
         assert!(
             worst.mean_degrees < 0.5 && worst.off_5_degrees < 0.02,
             "{relative} ({mode}): normals {worst:?}"
@@ -165,6 +165,35 @@ fn pack_positions_equal_expression_in_landmark_mode() {
 fn pack_blended_normals_equal_expression() {
     let w = check("examples/case1.toml", "region", "blend", false);
     assert!(w.normal < 1e-5, "blended normals are linear: {w:?}");
+}
+
+#[test]
+fn pack_equals_expression_over_a_generated_lineage_with_incomplete_dominance() {
+    // scripts/make_lineage.py: 11 founders, every body and zone mixed with
+    // drawn weights (incomplete dominance), as in the million of docs/pack.md.
+    let dir = root().join("examples/.test-pack");
+    let file = dir.join("n1200.toml");
+    let status = Command::new("python3")
+        .arg(root().join("scripts/make_lineage.py"))
+        .arg("1200")
+        .arg(&file)
+        .status()
+        .expect("python3 runs");
+    assert!(status.success(), "make_lineage.py");
+    let text = std::fs::read_to_string(&file).expect("generated lineage");
+    assert!(
+        text.contains("mode = \"incomplete\""),
+        "the generated lineage mixes alleles"
+    );
+    let l = kindred::config::load(&file).unwrap_or_else(|e| panic!("{e}"));
+    let (worst, targets) = compare(&l, false);
+    eprintln!("generated n1200: {targets} targets, {worst:?}");
+    assert!(targets > 300, "many (body, allele) pairs occur: {targets}");
+    assert!(worst.position <= TOLERANCE, "{worst:?}");
+    assert!(
+        worst.mean_degrees < 0.5 && worst.off_5_degrees < 0.02,
+        "{worst:?}"
+    );
 }
 
 #[test]
