@@ -2,8 +2,9 @@
 # Installs everything kindred's test suite needs (idempotent; fast when done):
 #   - Debian packages: blender (3.4, for the Blender-script tests) and
 #     python3-numpy (needed by Debian Blender's glTF importer);
-#   - a Python venv at .venv/ with requirements-dev.txt (bpy 5.0.1, numpy, pytest);
-#   - the Khronos glTF-Validator (npm gltf-validator) in tests/validator/node_modules.
+#   - a Python venv at .venv/ with requirements-dev.txt (bpy 5.0.1, numpy, pytest, ray);
+#   - the Khronos glTF-Validator (npm gltf-validator) and three.js (npm three, for
+#     the crowd-pack test) in tests/validator/node_modules.
 # Run as root on Debian (or with sudo available). Usage: scripts/setup.sh
 set -euo pipefail
 
@@ -66,10 +67,10 @@ REQ="$ROOT/requirements-dev.txt"
 STAMP="$VENV/.requirements-dev.sha256"
 want="$(sha256sum "$REQ" | cut -d' ' -f1)"
 if [ -f "$STAMP" ] && [ "$(cat "$STAMP")" = "$want" ] \
-   && "$VENV/bin/python" -c 'import bpy, numpy, pytest' >/dev/null 2>&1; then
+   && "$VENV/bin/python" -c 'import bpy, numpy, pytest, ray' >/dev/null 2>&1; then
     say "venv packages up to date ($REQ)"
 else
-    say "pip install -r requirements-dev.txt (bpy is a ~370 MB wheel)"
+    say "pip install -r requirements-dev.txt (bpy is a ~370 MB wheel, ray ~80 MB: about 3 minutes)"
     "$VENV/bin/python" -m pip install --disable-pip-version-check -q -r "$REQ"
     "$VENV/bin/python" -c 'import bpy, numpy, pytest; print("[setup] bpy", bpy.app.version_string, "numpy", numpy.__version__, "pytest", pytest.__version__)'
     echo "$want" > "$STAMP"
@@ -80,8 +81,10 @@ VAL="$ROOT/tests/validator"
 command -v node >/dev/null 2>&1 || die "node not found (install nodejs and npm)"
 command -v npm >/dev/null 2>&1 || die "npm not found"
 if [ -f "$VAL/node_modules/gltf-validator/package.json" ] \
-   && [ "$(node -p 'require(process.argv[1]).version' "$VAL/node_modules/gltf-validator/package.json")" = "2.0.0-dev.3.10" ]; then
-    say "gltf-validator 2.0.0-dev.3.10 already installed in tests/validator/node_modules"
+   && [ "$(node -p 'require(process.argv[1]).version' "$VAL/node_modules/gltf-validator/package.json")" = "2.0.0-dev.3.10" ] \
+   && [ -f "$VAL/node_modules/three/package.json" ] \
+   && [ "$(node -p 'require(process.argv[1]).version' "$VAL/node_modules/three/package.json")" = "0.187.0" ]; then
+    say "gltf-validator 2.0.0-dev.3.10 and three 0.187.0 already installed in tests/validator/node_modules"
 else
     say "npm ci in tests/validator"
     (cd "$VAL" && npm ci --no-audit --no-fund)

@@ -2,8 +2,8 @@
 //! target, as an engine does) equals its own expression within 1e-5 of the
 //! bounding-box diagonal, in both expression modes, with blended normals,
 //! on founders moved apart, and read back from the GLB files `kindred run
-//! --pack` writes (checked against the GLBs of a plain `kindred run`, and by
-//! the Khronos validator).
+//! --pack` writes (checked against the GLBs of a plain `kindred run`, by the
+//! Khronos validator, and as three.js's GLTFLoader morphs them).
 
 use std::path::Path;
 use std::process::Command;
@@ -299,7 +299,34 @@ fn packs_written_by_run_equal_the_individual_glbs_and_pass_the_validator() {
         );
         assert!(worst <= TOLERANCE, "{case}: {worst}");
         validate(&file);
+        three_js(&file, &glbs.join("individuals"), people.len());
     }
+}
+
+/// Loads the pack with three.js's GLTFLoader (tests/validator/three_pack.mjs)
+/// and checks its morphed vertices against the individual GLBs.
+fn three_js(file: &Path, individuals: &Path, people: usize) {
+    let output = Command::new("node")
+        .current_dir(root())
+        .arg("tests/validator/three_pack.mjs")
+        .arg(file)
+        .arg(individuals)
+        .output()
+        .expect("node runs (run scripts/setup.sh)");
+    assert_eq!(
+        output.status.code(),
+        Some(0),
+        "three.js: {}",
+        String::from_utf8_lossy(&output.stderr)
+    );
+    let report: Value = serde_json::from_str(String::from_utf8_lossy(&output.stdout).trim())
+        .expect("one JSON line");
+    assert_eq!(report["nodes"], people, "{report}");
+    let worst = report["worst"].as_f64().expect("worst");
+    assert!(
+        worst <= f64::from(TOLERANCE),
+        "three.js morphed positions: {report}"
+    );
 }
 
 fn validate(file: &Path) {
