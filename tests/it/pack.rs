@@ -171,8 +171,7 @@ fn pack_blended_normals_equal_expression() {
 fn pack_equals_expression_over_a_generated_lineage_with_incomplete_dominance() {
     // scripts/make_lineage.py: 11 founders, every body and zone mixed with
     // drawn weights (incomplete dominance), as in the million of docs/pack.md.
-    let dir = root().join("examples/.test-pack");
-    let file = dir.join("n1200.toml");
+    let file = root().join("target/test-lineages/pack/n1200.toml");
     let status = Command::new("python3")
         .arg(root().join("scripts/make_lineage.py"))
         .arg("1200")
