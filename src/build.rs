@@ -39,21 +39,14 @@ pub struct BuildOptions {
     pub jobs: Option<usize>,
     /// Show a progress bar (on a terminal).
     pub progress: bool,
-    /// One GLB per individual, or a crowd pack ([`crate::pack`]).
+    /// One GLB per individual, or a crowd pack ([`crate::pack`]); a
+    /// lineage's `[output] format = "pack"` makes a pack either way.
     pub format: OutputFormat,
     /// Write only this shard's part of the output ([`crate::shard`]).
     pub shard: Option<Shard>,
 }
 
-/// What a build writes per individual.
-#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
-pub enum OutputFormat {
-    /// `individuals/<id>.glb`, one GLB each.
-    #[default]
-    Glb,
-    /// `pack/part-NNNNN.glb`: shared mesh and morph targets, one node each.
-    Pack,
-}
+pub use crate::lineage::OutputFormat;
 
 /// What a build did.
 #[derive(Clone, Debug, PartialEq)]
@@ -105,7 +98,7 @@ pub fn build_claimed(
     claim: &Claim,
     options: &BuildOptions,
 ) -> Result<BuildReport> {
-    if options.format == OutputFormat::Pack {
+    if options.format == OutputFormat::Pack || lineage.output_format == OutputFormat::Pack {
         return crate::pack::build::build_claimed(lineage, model, claim, options);
     }
     let started = Instant::now();

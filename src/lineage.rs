@@ -16,6 +16,17 @@ use crate::genetics::{AlleleTable, DominanceMode, GeneIndex, Genome};
 pub const DEFAULT_MEIOSES_PER_PARENT: u32 = 32;
 /// The most meioses per parent a lineage may ask for.
 pub const MAX_MEIOSES_PER_PARENT: u32 = 4096;
+/// What a build writes per individual (`[output] format`, or `run --pack`).
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub enum OutputFormat {
+    /// `individuals/<id>.glb`, one GLB each.
+    #[default]
+    Glb,
+    /// `pack/part-NNNNN.glb`: shared mesh and morph targets, one node each
+    /// ([`crate::pack`]).
+    Pack,
+}
+
 /// The most individuals (founders and children) in one lineage: memory
 /// grows by a bounded amount per individual (genotypes, pedigree, ids;
 /// docs/performance.md measures it), and meshes are streamed.
@@ -156,6 +167,8 @@ pub struct Lineage {
     pub meshes: Vec<Option<FileRef>>,
     /// Expression settings.
     pub mesh: MeshSettings,
+    /// `[output] format`: what a run writes per individual.
+    pub output_format: OutputFormat,
     /// Things that are allowed but probably not meant (shown by `check`).
     pub warnings: Vec<Problem>,
     /// The files read to build it besides the lineage file (genome, regions).

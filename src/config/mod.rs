@@ -166,6 +166,10 @@ impl Validator<'_> {
             meioses_per_parent: meioses,
             meshes,
             mesh,
+            output_format: match file.output.format {
+                schema::Format::Glb => crate::lineage::OutputFormat::Glb,
+                schema::Format::Pack => crate::lineage::OutputFormat::Pack,
+            },
             warnings,
             sources: std::mem::take(&mut self.read),
         })

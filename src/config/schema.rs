@@ -24,6 +24,9 @@ pub struct LineageFile {
     /// `[mesh]`: expression settings.
     #[serde(default)]
     pub mesh: Mesh,
+    /// `[output]`: what a run writes.
+    #[serde(default)]
+    pub output: Output,
     /// `[palette]`: colour palettes overriding the genome's, per trait.
     #[serde(default)]
     pub palette: BTreeMap<Name, Spanned<Vec<Spanned<String>>>>,
@@ -112,6 +115,26 @@ pub enum Normals {
     /// they always match the surface).
     #[default]
     Recompute,
+}
+
+/// `[output]`.
+#[derive(Debug, Default, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Output {
+    /// `"glb"` (one GLB per individual, the default) or `"pack"` (a crowd pack).
+    #[serde(default)]
+    pub format: Format,
+}
+
+/// `[output] format`.
+#[derive(Clone, Copy, Debug, Deserialize, PartialEq, Eq, Default)]
+#[serde(rename_all = "lowercase")]
+pub enum Format {
+    /// `individuals/<id>.glb`.
+    #[default]
+    Glb,
+    /// `pack/part-NNNNN.glb`.
+    Pack,
 }
 
 /// `[mesh]`.

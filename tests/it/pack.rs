@@ -341,3 +341,39 @@ fn validate(file: &Path) {
     assert_eq!(report["warnings"], 0, "validator: {report}");
     assert_eq!(output.status.code(), Some(0), "{stdout}");
 }
+
+#[test]
+fn output_format_pack_in_the_lineage_writes_a_pack() {
+    let text = format!(
+        "{}\n[output]\nformat = \"pack\"\n",
+        read("examples/case1.toml")
+    );
+    let l = lineage_str("examples/case1.toml", &text);
+    assert_eq!(l.output_format, kindred::lineage::OutputFormat::Pack);
+    let dir = tempfile::tempdir().expect("tempdir");
+    let out = dir.path().join("out");
+    let options = kindred::build::BuildOptions {
+        out: out.clone(),
+        ..Default::default()
+    };
+    let report = kindred::commands::run_lineage(&l, &options).expect("runs");
+    assert_eq!(report.individuals, 19);
+    assert!(out.join("pack/part-00000.glb").is_file());
+    assert!(!out.join("individuals").exists());
+}
+
+#[test]
+fn a_bad_output_format_names_the_field_and_the_choices() {
+    let text = format!(
+        "{}\n[output]\nformat = \"gif\"\n",
+        read("examples/case1.toml")
+    );
+    let path = root().join("examples/case1.toml");
+    let e = kindred::config::load_str(&path, &text).expect_err("refused");
+    let message = e.to_string();
+    assert!(message.contains("case1.toml"), "{message}");
+    assert!(
+        message.contains("gif") && message.contains("glb") && message.contains("pack"),
+        "{message}"
+    );
+}
