@@ -104,6 +104,41 @@ pub fn write_record(
     staging.write(RECORD, text.as_bytes())
 }
 
+/// A hard link where the file system allows it, else a copy.
+fn link_or_copy(from: &Path, to: &Path) -> Result<()> {
+    if std::fs::hard_link(from, to).is_err() {
+        std::fs::copy(from, to).map_err(|e| Error::io("copy", from, e))?;
+    }
+    Ok(())
+}
+
+/// Whether two files hold the same bytes, read a chunk at a time.
+fn same_file(a: &Path, b: &Path) -> Result<bool> {
+    use std::io::Read;
+    let open = |p: &Path| std::fs::File::open(p).map_err(|e| Error::io("read", p, e));
+    let (mut fa, mut fb) = (open(a)?, open(b)?);
+    let len = |f: &std::fs::File, p: &Path| {
+        f.metadata()
+            .map(|m| m.len())
+            .map_err(|e| Error::io("read", p, e))
+    };
+    if len(&fa, a)? != len(&fb, b)? {
+        return Ok(false);
+    }
+    let (mut ba, mut bb) = (vec![0u8; 1 << 20], vec![0u8; 1 << 20]);
+    loop {
+        let n = fa.read(&mut ba).map_err(|e| Error::io("read", a, e))?;
+        if n == 0 {
+            return Ok(true);
+        }
+        fb.read_exact(&mut bb[..n])
+            .map_err(|e| Error::io("read", b, e))?;
+        if ba[..n] != bb[..n] {
+            return Ok(false);
+        }
+    }
+}
+
 /// What a merge did.
 #[derive(Clone, Debug, PartialEq, Eq)]
 pub struct MergeReport {
@@ -187,20 +222,17 @@ pub fn merge(dirs: &[PathBuf], out: &Path) -> Result<MergeReport> {
             missing.join(", ")
         )));
     }
-    // The shared files are the same in every shard of one run.
-    let read = |dir: &Path, name: &str| -> Result<Vec<u8>> {
-        let path = dir.join(name);
-        std::fs::read(&path).map_err(|e| Error::io("read", &path, e))
-    };
-    let manifest = read(&dirs[0], MANIFEST)?;
-    let state = read(&dirs[0], STATE)?;
+    // The shared files are the same in every shard of one run (compared in
+    // chunks: a million individuals' manifest is 2 GB).
     for dir in &dirs[1..] {
-        if read(dir, MANIFEST)? != manifest || read(dir, STATE)? != state {
-            return Err(Error::Usage(format!(
-                "{} and {} hold different manifests: they are shards of different runs (inputs changed between them); re-run every shard",
-                dirs[0].display(),
-                dir.display()
-            )));
+        for name in [MANIFEST, STATE] {
+            if !same_file(&dirs[0].join(name), &dir.join(name))? {
+                return Err(Error::Usage(format!(
+                    "{} and {} hold different {name}: they are shards of different runs (inputs changed between them); re-run every shard",
+                    dirs[0].display(),
+                    dir.display()
+                )));
+            }
         }
     }
 
@@ -219,16 +251,13 @@ pub fn merge(dirs: &[PathBuf], out: &Path) -> Result<MergeReport> {
     let mut files = 0;
     for (dir, r) in dirs.iter().zip(&records) {
         for (f, _) in &r.files {
-            let (from, to) = (dir.join(f), staging.dir().join(f));
-            // A hard link where the file system allows it, else a copy.
-            if std::fs::hard_link(&from, &to).is_err() {
-                std::fs::copy(&from, &to).map_err(|e| Error::io("copy", &from, e))?;
-            }
+            link_or_copy(&dir.join(f), &staging.dir().join(f))?;
             files += 1;
         }
     }
-    staging.write(MANIFEST, &manifest)?;
-    staging.write(STATE, &state)?;
+    for name in [MANIFEST, STATE] {
+        link_or_copy(&dirs[0].join(name), &staging.dir().join(name))?;
+    }
     staging.commit()?;
     Ok(MergeReport {
         lineage: first.lineage.clone(),
