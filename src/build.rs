@@ -28,6 +28,7 @@ use crate::mesh::colours::material_colours;
 use crate::mesh::glb::{self, GlbContent};
 use crate::mesh::model::Model;
 use crate::output::Staging;
+use crate::shard::{self, Shard};
 
 /// How to build.
 #[derive(Clone, Debug, Default)]
@@ -38,7 +39,14 @@ pub struct BuildOptions {
     pub jobs: Option<usize>,
     /// Show a progress bar (on a terminal).
     pub progress: bool,
+    /// One GLB per individual, or a crowd pack ([`crate::pack`]); a
+    /// lineage's `[output] format = "pack"` makes a pack either way.
+    pub format: OutputFormat,
+    /// Write only this shard's part of the output ([`crate::shard`]).
+    pub shard: Option<Shard>,
 }
+
+pub use crate::lineage::OutputFormat;
 
 /// What a build did.
 #[derive(Clone, Debug, PartialEq)]
@@ -68,10 +76,10 @@ struct Job<'a> {
 
 /// What one individual's GLB is made of: cheap to compute (microseconds),
 /// too big (kilobytes) to hold for every individual at once.
-struct Details {
-    phenotype: Phenotype,
-    extras: Value,
-    colours: Vec<(usize, [f32; 4])>,
+pub(crate) struct Details {
+    pub(crate) phenotype: Phenotype,
+    pub(crate) extras: Value,
+    pub(crate) colours: Vec<(usize, [f32; 4])>,
 }
 
 /// Claims `options.out` (ownership and lock, see [`crate::claim`]) and
@@ -90,6 +98,9 @@ pub fn build_claimed(
     claim: &Claim,
     options: &BuildOptions,
 ) -> Result<BuildReport> {
+    if options.format == OutputFormat::Pack || lineage.output_format == OutputFormat::Pack {
+        return crate::pack::build::build_claimed(lineage, model, claim, options);
+    }
     let started = Instant::now();
     let family = lineage.breed();
     let positions = layout(&lineage.pedigree);
@@ -118,6 +129,9 @@ pub fn build_claimed(
             .map_init(
                 || (Vec::new(), Vec::new(), Vec::new()),
                 |(pos, nor, bytes), job| {
+                    if options.shard.is_some_and(|s| !s.owns(job.person)) {
+                        return Ok(false);
+                    }
                     let relative = mesh_path(job.id);
                     let reused =
                         previous.get(job.id) == Some(&job.fingerprint) && staging.reuse(&relative);
@@ -143,18 +157,31 @@ pub fn build_claimed(
         reused += usize::from(r?);
     }
 
-    write_manifest(lineage, &family, &jobs, &positions, &staging)?;
+    let ids = jobs.iter().map(|j| (j.person, j.id));
+    write_manifest(lineage, &family, ids, &positions, &staging, &|p, id| {
+        lineage.is_expressed(p).then(|| mesh_path(id))
+    })?;
     let state = fingerprint::state(
         jobs.iter()
             .filter(|j| lineage.is_expressed(j.person))
             .map(|j| (j.id, j.fingerprint)),
     );
     staging.write(STATE, &state)?;
+    let mut written = expressed - reused;
+    if let Some(s) = options.shard {
+        let mine: Vec<String> = jobs
+            .iter()
+            .filter(|j| lineage.is_expressed(j.person) && s.owns(j.person))
+            .map(|j| mesh_path(j.id))
+            .collect();
+        written = mine.len() - reused;
+        shard::write_record(&staging, &lineage.name, lineage.seed, s, &mine)?;
+    }
     staging.commit()?;
     Ok(BuildReport {
         lineage: lineage.name.clone(),
         individuals: jobs.len(),
-        written: expressed - reused,
+        written,
         reused,
         seconds: started.elapsed().as_secs_f64(),
         warnings: Vec::new(),
@@ -188,7 +215,7 @@ pub fn worker_threads(jobs: Option<usize>) -> Result<usize> {
     }
 }
 
-fn progress_bar(enabled: bool, len: u64) -> Option<indicatif::ProgressBar> {
+pub(crate) fn progress_bar(enabled: bool, len: u64) -> Option<indicatif::ProgressBar> {
     use std::io::IsTerminal;
     if !enabled || !std::io::stderr().is_terminal() {
         return None;
@@ -227,7 +254,7 @@ fn job<'a>(
 }
 
 /// An individual's phenotype, node extras and material colours.
-fn details(lineage: &Lineage, model: &Model, family: &Family, person: usize) -> Details {
+pub(crate) fn details(lineage: &Lineage, model: &Model, family: &Family, person: usize) -> Details {
     let pedigree = &lineage.pedigree;
     let id = pedigree.persons[person].id.as_str();
     let phenotype = express(lineage, &family.genotypes[person]);
@@ -280,28 +307,30 @@ fn encode(
     glb::write(&content, bytes);
 }
 
-fn write_manifest(
+/// Streams the manifest of `individuals` (`(person, id)`), `mesh` naming
+/// the file that holds each one's mesh.
+pub(crate) fn write_manifest<'a>(
     lineage: &Lineage,
     family: &Family,
-    jobs: &[Job<'_>],
+    individuals: impl Iterator<Item = (usize, &'a str)>,
     layout: &[[f64; 2]],
     staging: &Staging,
+    mesh: &dyn Fn(usize, &str) -> Option<String>,
 ) -> Result<()> {
     let path = staging.dir().join(MANIFEST);
     let pedigree = &lineage.pedigree;
     let mut writer = ManifestWriter::create(&path, &lineage.name, lineage.seed)?;
-    for job in jobs {
-        let p = job.person;
+    for (p, id) in individuals {
         let (father, mother) = manifest::parents(pedigree, p);
         writer.individual(&Individual {
-            id: job.id.to_string(),
+            id: id.to_string(),
             sex: family.sexes[p].as_str().to_string(),
             generation: pedigree.generation[p],
             founder: pedigree.is_founder(p),
             father: father.map(str::to_string),
             mother: mother.map(str::to_string),
             population: lineage.population_of(p).map(str::to_string),
-            mesh: lineage.is_expressed(p).then(|| mesh_path(job.id)),
+            mesh: mesh(p, id),
             layout: layout[p],
             genotype: genotype_json(lineage, &family.genotypes[p]),
             phenotype: phenotype_json(lineage, &express(lineage, &family.genotypes[p])),

@@ -81,6 +81,39 @@ impl Claim {
         })
     }
 
+    /// Claims `out` for `kindred merge` of shard folders of `lineage`: the
+    /// same ownership, read-only check and lock as [`Claim::take`], with
+    /// the shard folders (the merge's inputs) refused as, or inside, the
+    /// output instead of the lineage's files.
+    pub fn take_for_merge(
+        out: &Path,
+        lineage: &str,
+        sources: &[PathBuf],
+        waiting: &mut dyn FnMut(&str),
+    ) -> Result<Claim> {
+        let target = resolve(out)?;
+        for source in sources {
+            let source = fs::canonicalize(source).unwrap_or_else(|_| absolute(source));
+            if source.starts_with(&target) || target.starts_with(&source) {
+                return Err(Error::Usage(format!(
+                    "the output {} is or holds the shard folder {}; merge into a folder of its own",
+                    out.display(),
+                    source.display()
+                )));
+            }
+        }
+        refuse_read_only(out, &target)?;
+        let lock = lock(&target, waiting)?;
+        restore_aside(&target)?;
+        check_owned(out, &target)?;
+        remove_stale(&target);
+        Ok(Claim {
+            target,
+            lineage: lineage.to_string(),
+            _lock: lock,
+        })
+    }
+
     /// The folder to replace (absolute; a symlink's target).
     pub fn target(&self) -> &Path {
         &self.target
@@ -166,9 +199,11 @@ fn refuse_read_only(out: &Path, target: &Path) -> Result<()> {
     let mut folders = vec![parent.to_path_buf()];
     if target.is_dir() {
         folders.push(target.to_path_buf());
-        let individuals = target.join("individuals");
-        if individuals.is_dir() {
-            folders.push(individuals);
+        for folder in ["individuals", "pack"] {
+            let dir = target.join(folder);
+            if dir.is_dir() {
+                folders.push(dir);
+            }
         }
     }
     for folder in folders {
@@ -352,21 +387,24 @@ fn foreign_file(target: &Path, names: &[String]) -> Result<Option<String>> {
         let path = target.join(name);
         let meta = fs::symlink_metadata(&path).map_err(|e| Error::io("read", &path, e))?;
         let ours = match name.as_str() {
-            MARKER | MANIFEST | STATE => meta.is_file(),
-            "individuals" => meta.is_dir(),
+            MARKER | MANIFEST | STATE | crate::shard::RECORD => meta.is_file(),
+            "individuals" | "pack" => meta.is_dir(),
             _ => false,
         };
         if !ours {
             return Ok(Some(name.clone()));
         }
     }
-    let individuals = target.join("individuals");
-    if individuals.is_dir() {
-        for name in entry_names(&individuals)? {
-            let path = individuals.join(&name);
-            let is_file = fs::symlink_metadata(&path).is_ok_and(|m| m.is_file());
-            if !(is_file && name.ends_with(".glb")) {
-                return Ok(Some(format!("individuals/{name}")));
+    // `individuals/` holds one GLB per individual, `pack/` a crowd pack's.
+    for folder in ["individuals", "pack"] {
+        let dir = target.join(folder);
+        if dir.is_dir() {
+            for name in entry_names(&dir)? {
+                let path = dir.join(&name);
+                let is_file = fs::symlink_metadata(&path).is_ok_and(|m| m.is_file());
+                if !(is_file && name.ends_with(".glb")) {
+                    return Ok(Some(format!("{folder}/{name}")));
+                }
             }
         }
     }

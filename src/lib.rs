@@ -12,6 +12,8 @@
 //! - [`build`], [`claim`] and [`output`]: the pipeline, the ownership and
 //!   lock of its output folder, and its atomic swap;
 //! - [`describe`]: how genotypes and phenotypes are named in outputs;
+//! - [`pack`]: crowd packs (one shared mesh, morph weights per individual);
+//! - [`shard`]: sharded runs and their merge;
 //! - [`commands`]: the subcommands over validated options;
 //! - [`watch`]: the drop-folder daemon.
 
@@ -30,10 +32,12 @@ pub mod lineage;
 pub mod manifest;
 pub mod mesh;
 pub mod output;
+pub mod pack;
 pub mod paths;
 pub mod populate;
 pub mod report;
 pub mod seed;
+pub mod shard;
 pub mod watch;
 
 pub use error::{Error, Result};

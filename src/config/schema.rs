@@ -45,7 +45,7 @@ pub struct LineageFile {
     /// `[[migration]]`: migration routes between populations.
     #[serde(default)]
     pub migration: Vec<Spanned<MigrationDef>>,
-    /// `[output]`: what the output folder holds.
+    /// `[output]`: what a run writes and whom it expresses.
     pub output: Option<Spanned<OutputDef>>,
 }
 
@@ -120,6 +120,17 @@ pub enum Normals {
     /// they always match the surface).
     #[default]
     Recompute,
+}
+
+/// `[output] format`.
+#[derive(Clone, Copy, Debug, Deserialize, PartialEq, Eq, Default)]
+#[serde(rename_all = "lowercase")]
+pub enum Format {
+    /// `individuals/<id>.glb`.
+    #[default]
+    Glb,
+    /// `pack/part-NNNNN.glb`.
+    Pack,
 }
 
 /// `[mesh]`.
@@ -430,6 +441,9 @@ pub struct MigrationDef {
 #[derive(Debug, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct OutputDef {
+    /// `"glb"` (one GLB per individual, the default) or `"pack"` (a crowd pack).
+    #[serde(default)]
+    pub format: Format,
     /// Whom to express as meshes (default `"all"`).
     pub express: Option<Spanned<ExpressDef>>,
 }

@@ -10,3 +10,8 @@ pub use read::{
     GlbError, MAX_GLB_BYTES, MAX_PRIMITIVES, MAX_VERTICES, node_extra, read, read_file,
 };
 pub use write::{GlbContent, write};
+
+// For the crowd-pack writer (`crate::pack::writer`), which lays out its GLB
+// with the same builder.
+pub(crate) use builder::{ARRAY, Bin, ViewData, accessor};
+pub(crate) use write::{bounds, untextured};
