@@ -468,46 +468,10 @@ def build(bpy, ns):
     text_mat = flat_material(bpy, "kindred label", (0.05, 0.05, 0.05, 1.0))
     front = -max(abs(b[0][1]) for b in boxes.values()) * 0.0  # connectors in the y=0 plane
 
-    # Marriage and descent connectors.
-    for c in m.get("couples", []):
-        f, mo = c["father"], c["mother"]
-        bf, bm = box(f), box(mo)
-        zf = bf[1] + 0.55 * (bf[3] - bf[1])
-        zm = bm[1] + 0.55 * (bm[3] - bm[1])
-        if abs(pos[f][1] - pos[mo][1]) < 1e-6:  # same row: a level line
-            zf = zm = (zf + zm) / 2
-        left, right = (f, mo) if pos[f][0] <= pos[mo][0] else (mo, f)
-        bl, br = box(left), box(right)
-        zl = zf if left == f else zm
-        zr = zm if left == f else zf
-        xl = bl[2] + 0.02 * widest
-        xr = br[0] - 0.02 * widest
-        if xr <= xl:  # overlapping people: join their centres
-            xl, xr = pos[left][0], pos[right][0]
-        a = (xl, front, zl)
-        b = (xr, front, zr)
-        ob = poly_curve(bpy, "marriage:%s+%s" % (f, mo), [a, b], conn_coll, line_mat, thick)
-        ob["kindred_father"] = f
-        ob["kindred_mother"] = mo
-        mid = ((a[0] + b[0]) / 2, front, (a[2] + b[2]) / 2)
-        for ch in c.get("children", []):
-            bc = box(ch)
-            top = bc[3] + 0.06 * tallest
-            cx = pos[ch][0]
-            parents_low = min(bf[1], bm[1])
-            bus = (parents_low + top) / 2 if top < parents_low else (mid[2] + top) / 2
-            pts = [mid, (mid[0], front, bus), (cx, front, bus), (cx, front, top)]
-            # Drop repeated points (a child straight under the midpoint).
-            clean = [pts[0]]
-            for p in pts[1:]:
-                if max(abs(p[k] - clean[-1][k]) for k in range(3)) > 1e-6:
-                    clean.append(p)
-            if len(clean) == 1:
-                clean.append((cx, front, top - 1e-3))
-            ob = poly_curve(bpy, "descent:%s+%s->%s" % (f, mo, ch), clean, conn_coll, line_mat, thick)
-            ob["kindred_father"] = f
-            ob["kindred_mother"] = mo
-            ob["kindred_child"] = ch
+    # Marriage and descent connectors: the manifest's shared geometry
+    # (kindred's src/layout), else (a hand-written or older manifest) drawn here.
+    draw = shared_connectors if m.get("connectors") else own_connectors
+    draw(bpy, m, pos, box, boxes, spacing, row_spacing, widest, tallest, front, conn_coll, line_mat, thick)
 
     # Labels beneath each individual.
     size = max(0.05, 0.07 * tallest)
@@ -562,6 +526,116 @@ def build(bpy, ns):
     shading.light = "STUDIO"
     shading.color_type = "MATERIAL"
     return m, people
+
+
+def own_connectors(bpy, m, pos, box, boxes, spacing, row_spacing, widest, tallest, front, conn_coll, line_mat, thick):
+    """Connectors of a manifest without "connectors": every couple's bus in
+    the middle of its gap (bars of two families may merge)."""
+    for c in m.get("couples", []):
+        f, mo = c["father"], c["mother"]
+        bf, bm = box(f), box(mo)
+        zf = bf[1] + 0.55 * (bf[3] - bf[1])
+        zm = bm[1] + 0.55 * (bm[3] - bm[1])
+        if abs(pos[f][1] - pos[mo][1]) < 1e-6:  # same row: a level line
+            zf = zm = (zf + zm) / 2
+        left, right = (f, mo) if pos[f][0] <= pos[mo][0] else (mo, f)
+        bl, br = box(left), box(right)
+        zl = zf if left == f else zm
+        zr = zm if left == f else zf
+        xl = bl[2] + 0.02 * widest
+        xr = br[0] - 0.02 * widest
+        if xr <= xl:  # overlapping people: join their centres
+            xl, xr = pos[left][0], pos[right][0]
+        a = (xl, front, zl)
+        b = (xr, front, zr)
+        ob = poly_curve(bpy, "marriage:%s+%s" % (f, mo), [a, b], conn_coll, line_mat, thick)
+        ob["kindred_father"] = f
+        ob["kindred_mother"] = mo
+        mid = ((a[0] + b[0]) / 2, front, (a[2] + b[2]) / 2)
+        for ch in c.get("children", []):
+            bc = box(ch)
+            top = bc[3] + 0.06 * tallest
+            cx = pos[ch][0]
+            parents_low = min(bf[1], bm[1])
+            bus = (parents_low + top) / 2 if top < parents_low else (mid[2] + top) / 2
+            pts = [mid, (mid[0], front, bus), (cx, front, bus), (cx, front, top)]
+            # Drop repeated points (a child straight under the midpoint).
+            clean = [pts[0]]
+            for p in pts[1:]:
+                if max(abs(p[k] - clean[-1][k]) for k in range(3)) > 1e-6:
+                    clean.append(p)
+            if len(clean) == 1:
+                clean.append((cx, front, top - 1e-3))
+            ob = poly_curve(bpy, "descent:%s+%s->%s" % (f, mo, ch), clean, conn_coll, line_mat, thick)
+            ob["kindred_father"] = f
+            ob["kindred_mother"] = mo
+            ob["kindred_child"] = ch
+
+
+
+def shared_connectors(bpy, m, pos, box, boxes, spacing, row_spacing, widest, tallest, front, conn_coll, line_mat, thick):
+    """Draws the manifest's "connectors" (layout units, person centres at
+    their ends): layout y maps to height like a person's row, centred on the
+    people's mid-height; marriage lines stop at the spouses' boxes, drops at
+    the child's top. One "marriage:F+M" curve per couple and one
+    "descent:F+M->C" curve per child (descent line, its stretch of the
+    sibship bar, its drop), as without shared connectors."""
+    centres = [lo[2] + 0.55 * (hi[2] - lo[2]) for lo, hi in boxes.values()]
+    zc = sum(centres) / len(centres)
+
+    def X(u):
+        return u * spacing
+
+    def Z(v):
+        return -v * row_spacing + zc
+
+    segs = {}
+    for s in m["connectors"]:
+        segs.setdefault((s["father"], s["mother"]), []).append(s)
+    for c in m.get("couples", []):
+        f, mo = c["father"], c["mother"]
+        own = segs.get((f, mo), [])
+        mar = next((s for s in own if s["kind"] == "marriage"), None)
+        if mar is None:
+            raise ValueError("manifest connectors: no marriage line for %s+%s" % (f, mo))
+        (x0, y0), (x1, y1) = mar["from"], mar["to"]
+        left, right = (f, mo) if pos[f][0] <= pos[mo][0] else (mo, f)
+        xl = box(left)[2] + 0.02 * widest
+        xr = box(right)[0] - 0.02 * widest
+        xm = X((x0 + x1) / 2)
+        half = (xr - xl) / 2 if xr > xl else 0.0
+        a = (xm - half, front, Z(y0))
+        b = (xm + half, front, Z(y1))
+        if half == 0.0:  # overlapping people: join their centres
+            a, b = (X(x0), front, Z(y0)), (X(x1), front, Z(y1))
+        ob = poly_curve(bpy, "marriage:%s+%s" % (f, mo), [a, b], conn_coll, line_mat, thick)
+        ob["kindred_father"] = f
+        ob["kindred_mother"] = mo
+        mid = ((a[0] + b[0]) / 2, front, (a[2] + b[2]) / 2)
+        descent = {}
+        for s in own:
+            if s["kind"] == "descent":
+                descent[round(s["to"][1], 9)] = s
+        for s in own:
+            if s["kind"] != "drop":
+                continue
+            ch = s["child"]
+            bar = Z(s["from"][1])
+            d = descent.get(round(s["from"][1], 9))
+            xd = X(d["to"][0]) if d else mid[0]
+            top = box(ch)[3] + 0.06 * tallest
+            cx = X(s["to"][0])
+            pts = [mid, (xd, front, bar), (cx, front, bar), (cx, front, top)]
+            clean = [pts[0]]
+            for p in pts[1:]:
+                if max(abs(p[k] - clean[-1][k]) for k in range(3)) > 1e-6:
+                    clean.append(p)
+            if len(clean) == 1:
+                clean.append((cx, front, top - 1e-3))
+            ob = poly_curve(bpy, "descent:%s+%s->%s" % (f, mo, ch), clean, conn_coll, line_mat, thick)
+            ob["kindred_father"] = f
+            ob["kindred_mother"] = mo
+            ob["kindred_child"] = ch
 
 
 def plain_world(bpy, name, colour, background, strength):

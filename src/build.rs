@@ -19,13 +19,13 @@ use rayon::prelude::*;
 use serde_json::{Value, json};
 
 use crate::claim::Claim;
-use crate::describe::{express, genotype_json, phenotype_json};
+use crate::describe::{express, genotype_json, hidden_json, origin_json, phenotype_json};
 use crate::error::{Error, Problem, Result};
 use crate::genetics::expression::Phenotype;
 use crate::genetics::family::Family;
 use crate::genetics::pedigree::Pedigree;
 use crate::genetics::{AlleleKind, Sex};
-use crate::layout::layout;
+use crate::layout::{connectors_json, lay_out};
 use crate::lineage::{FileRef, Lineage};
 use crate::mesh::glb::{self, GlbContent, GlbError};
 use crate::mesh::model::{Model, ModelInputs};
@@ -311,7 +311,7 @@ pub fn build_claimed(
 ) -> Result<BuildReport> {
     let started = Instant::now();
     let family = lineage.breed();
-    let positions = layout(&lineage.pedigree);
+    let drawing = lay_out(&lineage.pedigree);
     let staging = Staging::begin(claim)?;
     let previous = previous_fingerprints(claim.target());
 
@@ -360,7 +360,11 @@ pub fn build_claimed(
         reused += usize::from(r?);
     }
 
-    write_manifest(lineage, &family, &jobs, &positions, &staging)?;
+    write_manifest(lineage, &family, &jobs, &drawing, &staging)?;
+    staging.write(
+        crate::output::ZONES,
+        &crate::viewer::zones_json(lineage, model),
+    )?;
     let state: BTreeMap<&str, String> = jobs
         .iter()
         .map(|j| (j.id, format!("{:016x}", j.fingerprint)))
@@ -598,7 +602,7 @@ fn write_manifest(
     lineage: &Lineage,
     family: &Family,
     jobs: &[Job<'_>],
-    layout: &[[f64; 2]],
+    drawing: &crate::layout::Layout,
     staging: &Staging,
 ) -> Result<()> {
     let path = staging.dir().join(MANIFEST);
@@ -617,6 +621,7 @@ fn write_manifest(
     for (k, job) in jobs.iter().enumerate() {
         let p = job.person;
         let (father, mother) = parents_json(pedigree, p);
+        let phenotype = express(lineage, &family.genotypes[p]);
         let entry = json!({
             "id": job.id,
             "sex": family.sexes[p].as_str(),
@@ -625,9 +630,11 @@ fn write_manifest(
             "father": father,
             "mother": mother,
             "mesh": mesh_path(job.id),
-            "layout": layout[p],
+            "layout": drawing.positions[p],
             "genotype": genotype_json(lineage, &family.genotypes[p]),
-            "phenotype": phenotype_json(lineage, &express(lineage, &family.genotypes[p])),
+            "phenotype": phenotype_json(lineage, &phenotype),
+            "hidden": hidden_json(lineage, &family.genotypes[p], &phenotype),
+            "origin": origin_json(lineage, &family.genotypes[p], pedigree.is_founder(p)),
         });
         write!(w, "{}\n    {}", if k == 0 { "" } else { "," }, entry).map_err(io)?;
     }
@@ -642,7 +649,13 @@ fn write_manifest(
             })
         })
         .collect();
-    write!(w, "\n  ],\n  \"couples\": {}\n}}\n", Value::Array(couples)).map_err(io)?;
+    let connectors = connectors_json(pedigree, &drawing.connectors);
+    write!(
+        w,
+        "\n  ],\n  \"couples\": {},\n  \"connectors\": {connectors}\n}}\n",
+        Value::Array(couples)
+    )
+    .map_err(io)?;
     w.flush().map_err(io)
 }
 

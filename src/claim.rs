@@ -29,7 +29,7 @@ use std::path::{Path, PathBuf};
 
 use crate::error::{Error, Result};
 use crate::lineage::Lineage;
-use crate::output::{MANIFEST, STATE};
+use crate::output::{MANIFEST, STATE, VIEW_ASSETS, VIEW_PAGE, ZONES};
 use crate::paths::absolute;
 
 /// The marker file that makes a folder kindred's output.
@@ -351,8 +351,8 @@ fn foreign_file(target: &Path, names: &[String]) -> Result<Option<String>> {
         let path = target.join(name);
         let meta = fs::symlink_metadata(&path).map_err(|e| Error::io("read", &path, e))?;
         let ours = match name.as_str() {
-            MARKER | MANIFEST | STATE => meta.is_file(),
-            "individuals" => meta.is_dir(),
+            MARKER | MANIFEST | STATE | ZONES | VIEW_PAGE => meta.is_file(),
+            "individuals" | VIEW_ASSETS => meta.is_dir(),
             _ => false,
         };
         if !ours {

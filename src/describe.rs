@@ -70,6 +70,81 @@ pub fn colour_json(colour: &ColourPhenotype) -> Value {
     json!({"dominant_alleles": colour.dominant_alleles, "color": colour.hex()})
 }
 
+/// What a genotype carries hidden, gene by gene in genome order: a shape
+/// allele its phenotype gives no weight (a recessive one beside a dominant
+/// one), a recessive colour allele beside a dominant one. `kindred inspect`,
+/// the manifest's `"hidden"` and the pedigree chart's carriers all come
+/// from here.
+pub fn hidden(
+    lineage: &Lineage,
+    genotype: &Genotype,
+    phenotype: &Phenotype,
+) -> Vec<(usize, AlleleId)> {
+    let alleles = &lineage.alleles;
+    let mut out = Vec::new();
+    let mut shapes = phenotype.shapes.iter().peekable();
+    for (g, gene) in lineage.genome.genes.iter().enumerate() {
+        match &gene.kind {
+            GeneKind::Shape => {
+                if let Some((_, expression)) = shapes.next_if(|(sg, _)| *sg == g) {
+                    out.extend(expression.hidden().into_iter().map(|a| (g, a)));
+                }
+            }
+            GeneKind::Colour { .. } => {
+                let [p, m] = genotype.pair(g);
+                if alleles.is_dominant(p) != alleles.is_dominant(m) {
+                    out.push((g, if alleles.is_dominant(p) { m } else { p }));
+                }
+            }
+            GeneKind::Sex => {}
+        }
+    }
+    out
+}
+
+/// [`hidden`] as the manifest's `{gene: [allele, ...]}` (genes carrying
+/// nothing hidden are left out).
+pub fn hidden_json(
+    lineage: &Lineage,
+    genotype: &Genotype,
+    phenotype: &Phenotype,
+) -> Map<String, Value> {
+    let mut out = Map::new();
+    for (g, a) in hidden(lineage, genotype, phenotype) {
+        let entry = out
+            .entry(lineage.genome.genes[g].name.clone())
+            .or_insert_with(|| Value::Array(Vec::new()));
+        if let Value::Array(v) = entry {
+            v.push(json!(lineage.alleles.label(a)));
+        }
+    }
+    out
+}
+
+/// Which of its parent's two homologs each allele was copied from:
+/// `{gene: "PM"}` (paternal allele from the father's paternal homolog,
+/// maternal from the mother's maternal), the step [`allele_path`] walks;
+/// empty for a founder. The web viewer walks it to show origins.
+pub fn origin_json(lineage: &Lineage, genotype: &Genotype, founder: bool) -> Map<String, Value> {
+    if founder {
+        return Map::new();
+    }
+    let letter = |h: Homolog| if h == Homolog::Paternal { 'P' } else { 'M' };
+    lineage
+        .genome
+        .genes
+        .iter()
+        .enumerate()
+        .map(|(g, gene)| {
+            let s: String = [Homolog::Paternal, Homolog::Maternal]
+                .into_iter()
+                .map(|slot| letter(genotype.origin(&lineage.genome, g, slot)))
+                .collect();
+            (gene.name.clone(), json!(s))
+        })
+        .collect()
+}
+
 /// Rounds a weight to 6 decimals so that outputs are stable and readable.
 fn round(w: f64) -> f64 {
     (w * 1e6).round() / 1e6

@@ -17,6 +17,7 @@
 
 pub mod blender;
 pub mod build;
+pub mod chart;
 pub mod claim;
 pub mod commands;
 pub mod config;
@@ -30,6 +31,7 @@ pub mod mesh;
 pub mod output;
 pub mod paths;
 pub mod seed;
+pub mod viewer;
 pub mod watch;
 
 pub use error::{Error, Result};

@@ -132,6 +132,41 @@ enum Command {
         #[arg(long)]
         jobs: Option<usize>,
     },
+    /// Draw the pedigree chart of an output folder for one allele: print
+    /// each individual's status (expresses, carrier, clear, unknown) and
+    /// write the SVG chart with --svg.
+    Pedigree {
+        /// The output folder of `kindred run` (holding manifest.json).
+        output: PathBuf,
+        /// GENE or GENE=ALLELE; without an allele, the gene's allele that
+        /// someone carries hidden.
+        #[arg(long = "trait", value_name = "GENE[=ALLELE]")]
+        followed: String,
+        /// Write the SVG chart here.
+        #[arg(long, value_name = "FILE")]
+        svg: Option<PathBuf>,
+    },
+    /// Write the web viewer of an output folder (OUTPUT/index.html and
+    /// OUTPUT/viewer/): the pedigree chart, the 3D meshes, genotypes.
+    View {
+        /// The output folder of `kindred run` (holding manifest.json).
+        output: PathBuf,
+        /// The allele the chart follows at first (default: the first gene,
+        /// by name, with an allele someone carries hidden).
+        #[arg(long = "trait", value_name = "GENE[=ALLELE]")]
+        followed: Option<String>,
+        /// Also write viewer/meshes/N.js wrappers of the GLBs so that meshes
+        /// load from file:// too (browsers refuse file:// fetches); takes
+        /// 1.33 times the GLBs' size on disk.
+        #[arg(long)]
+        file_meshes: bool,
+        /// Then serve the folder on http://127.0.0.1:PORT until interrupted.
+        #[arg(long)]
+        serve: bool,
+        /// The port for --serve (0: any free port).
+        #[arg(long, default_value_t = 8765)]
+        port: u16,
+    },
     /// Show an individual's genotype, where each allele came from, what is
     /// expressed and what is carried hidden.
     Inspect {
@@ -240,6 +275,26 @@ fn run_cli() -> ExitCode {
             settle: std::time::Duration::from_millis(settle),
             jobs,
         }),
+        Command::Pedigree {
+            output,
+            followed,
+            svg,
+        } => commands::pedigree(&output, &followed, svg.as_deref(), &mut out),
+        Command::View {
+            output,
+            followed,
+            file_meshes,
+            serve,
+            port,
+        } => commands::view(
+            &commands::ViewOptions {
+                output,
+                followed,
+                file_meshes,
+                serve: serve.then_some(port),
+            },
+            &mut out,
+        ),
         Command::Inspect {
             lineage,
             id,

@@ -29,6 +29,13 @@ use crate::error::{Error, Result};
 pub const MANIFEST: &str = "manifest.json";
 /// Name of the build-state file (fingerprints for incremental builds).
 pub const STATE: &str = ".kindred-state.json";
+/// Each shape gene's zone on the mesh (`{gene: [[vertex, weight], ...]}`),
+/// for the web viewer's highlight.
+pub const ZONES: &str = "zones.json";
+/// The web viewer's page, written by `kindred view`.
+pub const VIEW_PAGE: &str = "index.html";
+/// The web viewer's assets folder, written by `kindred view`.
+pub const VIEW_ASSETS: &str = "viewer";
 
 /// A staging folder that becomes the claimed target on [`Staging::commit`].
 pub struct Staging {

@@ -4,7 +4,7 @@
 use std::fmt::Write as _;
 use std::io::Write;
 
-use crate::describe::{allele_path, express, shape_key};
+use crate::describe::{allele_path, express, hidden, shape_key};
 use crate::error::{Error, Result};
 use crate::genetics::{GeneKind, Homolog};
 use crate::lineage::Lineage;
@@ -43,7 +43,6 @@ pub fn inspect(lineage: &Lineage, id: &str, out: &mut dyn Write) -> Result<()> {
         "\n{:<20} {:<34} {:<34} expressed",
         "gene", "paternal allele", "maternal allele"
     );
-    let mut hidden = Vec::new();
     let mut shapes = phenotype.shapes.iter();
     let mut next_shape = shapes.next();
     for (g, gene) in genome.genes.iter().enumerate() {
@@ -69,9 +68,6 @@ pub fn inspect(lineage: &Lineage, id: &str, out: &mut dyn Write) -> Result<()> {
             GeneKind::Shape => match next_shape {
                 Some((sg, expression)) if *sg == g => {
                     next_shape = shapes.next();
-                    for a in expression.hidden() {
-                        hidden.push(format!("{}: {} (recessive)", gene.name, alleles.label(a)));
-                    }
                     shape_key(lineage, expression)
                 }
                 _ => String::new(),
@@ -80,14 +76,6 @@ pub fn inspect(lineage: &Lineage, id: &str, out: &mut dyn Write) -> Result<()> {
                 let [p, m] = genotype.pair(g);
                 let dominant =
                     u32::from(alleles.is_dominant(p)) + u32::from(alleles.is_dominant(m));
-                if dominant == 1 {
-                    let recessive = if alleles.is_dominant(p) { m } else { p };
-                    hidden.push(format!(
-                        "{}: {} (recessive)",
-                        gene.name,
-                        alleles.label(recessive)
-                    ));
-                }
                 format!("{dominant} dominant")
             }
             GeneKind::Sex => family.sexes[person].to_string(),
@@ -110,6 +98,10 @@ pub fn inspect(lineage: &Lineage, id: &str, out: &mut dyn Write) -> Result<()> {
             colour.hex()
         );
     }
+    let hidden: Vec<String> = hidden(lineage, genotype, &phenotype)
+        .into_iter()
+        .map(|(g, a)| format!("{}: {} (recessive)", genome.genes[g].name, alleles.label(a)))
+        .collect();
     let _ = writeln!(text, "\ncarries hidden");
     if hidden.is_empty() {
         let _ = writeln!(text, "  nothing");

@@ -436,6 +436,11 @@ impl Model {
         }
     }
 
+    /// The shape genes' zones: which vertices each gene moves, how much.
+    pub fn zones(&self) -> impl Iterator<Item = &Zone> {
+        self.zones.iter().map(|z| &z.zone)
+    }
+
     /// Number of vertices.
     pub fn vertex_count(&self) -> usize {
         self.topology.vertex_count()

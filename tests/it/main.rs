@@ -9,6 +9,7 @@ mod hostile;
 mod kill;
 mod mesh;
 mod ownership;
+mod pedigree;
 mod perf;
 mod run;
 mod support;

@@ -1,0 +1,253 @@
+//! The offline web viewer of an output folder (`kindred view`): writes
+//! `OUT/index.html` (the pedigree chart as inline SVG, everyone's genotype,
+//! origins and hidden alleles as inline JSON) and `OUT/viewer/` (the
+//! three.js bundle built from `viewer/` at the repository root, embedded in
+//! the binary; the zones of the shape genes as a script), and can serve the
+//! folder on localhost ([`serve`]).
+//!
+//! Nothing is fetched at page load but the page and its two scripts: a GLB
+//! is read when its individual is clicked, so a 10,000-individual output
+//! opens as fast as its chart draws. Browsers refuse `fetch` from
+//! `file://`; with `--file-meshes` every GLB also gets a script wrapper
+//! (`viewer/meshes/ID.js`) that the page loads instead.
+//!
+//! A crowd pack (one GLB with morph targets, one node per individual) can
+//! be added later as another mesh source: each person's `"mesh"` in the
+//! page's data is what the loader (`viewer/src/meshes.js`) resolves, so a
+//! pack only needs a loader that picks the person's node and weights.
+
+mod serve;
+
+pub use serve::serve;
+
+use std::fmt::Write as _;
+use std::path::Path;
+
+use serde_json::{Value, json};
+
+use crate::chart::Chart;
+use crate::chart::manifest::Manifest;
+use crate::chart::status::{Trait, status};
+use crate::chart::svg;
+use crate::error::{Error, Result};
+use crate::lineage::Lineage;
+use crate::mesh::model::Model;
+use crate::output::{VIEW_ASSETS, VIEW_PAGE, ZONES, write_atomic};
+
+/// The viewer's script, built by `npm run build` in `viewer/` (checked
+/// against its sources by `tests/browser/bundle.test.mjs`).
+pub const BUNDLE: &str = include_str!("../../viewer/dist/viewer.js");
+/// The viewer's style sheet.
+const STYLE: &str = include_str!("../../viewer/src/viewer.css");
+
+/// What `kindred view` wrote.
+#[derive(Debug)]
+pub struct Written {
+    /// The page.
+    pub page: std::path::PathBuf,
+    /// Individuals shown.
+    pub individuals: usize,
+    /// Alleles offered in the gene picker.
+    pub traits: usize,
+}
+
+/// `{gene: [[vertex, weight], ...]}` of every shape gene's zone (weights
+/// rounded to 1/1000), written by `kindred run` as `zones.json`.
+pub fn zones_json(lineage: &Lineage, model: &Model) -> Vec<u8> {
+    let mut out = serde_json::Map::new();
+    for zone in model.zones() {
+        let name = lineage.genome.genes[zone.gene].name.clone();
+        let weights: Vec<Value> = zone
+            .weights
+            .iter()
+            .filter(|(_, w)| *w >= 0.001)
+            .map(|&(v, w)| json!([v, (f64::from(w) * 1000.0).round() / 1000.0]))
+            .collect();
+        out.insert(name, Value::Array(weights));
+    }
+    Value::Object(out).to_string().into_bytes()
+}
+
+/// Every allele someone carries hidden, gene by gene: the picker's choices.
+pub fn traits(manifest: &Manifest) -> Vec<Trait> {
+    let mut set = std::collections::BTreeSet::new();
+    for e in &manifest.individuals {
+        for (gene, alleles) in e.hidden.iter().flatten() {
+            for a in alleles {
+                set.insert((gene.clone(), a.clone()));
+            }
+        }
+    }
+    set.into_iter()
+        .map(|(gene, allele)| Trait { gene, allele })
+        .collect()
+}
+
+/// Writes the viewer into `out` (see the module docs). `spec` chooses the
+/// chart's first allele; `file_meshes` writes the GLB wrappers.
+pub fn write(out: &Path, spec: Option<&str>, file_meshes: bool) -> Result<Written> {
+    let manifest = crate::chart::manifest::read(out)?;
+    let choices = traits(&manifest);
+    let spec = match (spec, choices.first()) {
+        (Some(s), _) => s.to_string(),
+        (None, Some(t)) => format!("{}={}", t.gene, t.allele),
+        (None, None) => manifest
+            .individuals
+            .first()
+            .and_then(|e| e.genotype.keys().next().cloned())
+            .ok_or_else(|| Error::Usage(format!("{}: no individuals", out.display())))?,
+    };
+    let chart = Chart::open(out, &spec)?;
+    let manifest = &chart.manifest;
+    let numbers = svg::numbers(manifest);
+    let mut all = choices;
+    if !all.contains(&chart.followed) {
+        all.insert(0, chart.followed.clone());
+    }
+    let people: Vec<Value> = manifest
+        .individuals
+        .iter()
+        .zip(&numbers)
+        .map(|(e, n)| {
+            json!({
+                "id": e.id, "sex": e.sex, "generation": e.generation, "founder": e.founder,
+                "father": e.father, "mother": e.mother, "mesh": e.mesh, "number": n,
+                "genotype": e.genotype, "hidden": e.hidden, "origin": e.origin,
+            })
+        })
+        .collect();
+    let trait_list: Vec<Value> = all
+        .iter()
+        .map(|t| {
+            let codes: String = manifest
+                .individuals
+                .iter()
+                .map(|e| match status(e, t) {
+                    crate::chart::status::Status::Expresses => 'E',
+                    crate::chart::status::Status::Carrier => 'C',
+                    crate::chart::status::Status::Clear => 'X',
+                    crate::chart::status::Status::Unknown => 'U',
+                })
+                .collect();
+            json!({"gene": t.gene, "allele": t.allele, "status": codes})
+        })
+        .collect();
+    let initial = all.iter().position(|t| *t == chart.followed).unwrap_or(0);
+    let data = json!({
+        "lineage": manifest.lineage,
+        "people": people,
+        "traits": trait_list,
+        "initial": initial,
+        "fileMeshes": file_meshes,
+    });
+    let assets = out.join(VIEW_ASSETS);
+    std::fs::create_dir_all(&assets).map_err(|e| Error::io("create", &assets, e))?;
+    write_atomic(&assets.join("viewer.js"), BUNDLE.as_bytes())?;
+    // Zones as a script, so that file:// pages can load them too.
+    let zones_path = out.join(ZONES);
+    let zones = match std::fs::read_to_string(&zones_path) {
+        Ok(text) => text,
+        Err(e) if e.kind() == std::io::ErrorKind::NotFound => "{}".into(),
+        Err(e) => return Err(Error::io("read", &zones_path, e)),
+    };
+    write_atomic(
+        &assets.join("zones.js"),
+        format!("window.kindredZones={zones};\n").as_bytes(),
+    )?;
+    if file_meshes {
+        write_wrappers(out, manifest)?;
+    }
+    let page = out.join(VIEW_PAGE);
+    write_atomic(&page, html(manifest, &chart.svg(), &data).as_bytes())?;
+    Ok(Written {
+        page,
+        individuals: manifest.individuals.len(),
+        traits: all.len(),
+    })
+}
+
+/// `viewer/meshes/ID.js`: `kindredMesh("ID", "<base64 GLB>")`.
+fn write_wrappers(out: &Path, manifest: &Manifest) -> Result<()> {
+    let dir = out.join(VIEW_ASSETS).join("meshes");
+    std::fs::create_dir_all(&dir).map_err(|e| Error::io("create", &dir, e))?;
+    for (k, e) in manifest.individuals.iter().enumerate() {
+        let glb = out.join(&e.mesh);
+        let bytes = std::fs::read(&glb).map_err(|err| Error::io("read", &glb, err))?;
+        let b64 = base64(&bytes);
+        let text = format!("kindredMesh({},\"{b64}\");\n", json!(k));
+        write_atomic(&dir.join(format!("{k}.js")), text.as_bytes())?;
+    }
+    Ok(())
+}
+
+fn html(manifest: &Manifest, svg: &str, data: &Value) -> String {
+    let title = escape(&manifest.lineage);
+    // `</` cannot end the JSON's script element early.
+    let json = data.to_string().replace("</", "<\\/");
+    let mut s = String::new();
+    let _ = write!(
+        s,
+        r#"<!doctype html>
+<html lang="en"><head><meta charset="utf-8"><title>kindred: {title}</title>
+<meta name="viewport" content="width=device-width, initial-scale=1">
+<style>{STYLE}</style></head>
+<body>
+<header><h1>kindred: {title}</h1>
+<label>gene <select id="trait"></select></label>
+<label><input type="checkbox" id="compare"> side by side (click a second individual)</label>
+<span id="status"></span></header>
+<main>
+<section id="chart">{svg}</section>
+<section id="views">
+<div class="view" id="view-a"><canvas></canvas><div class="info"></div></div>
+<div class="view" id="view-b" hidden><canvas></canvas><div class="info"></div></div>
+</section>
+</main>
+<script id="kindred-data" type="application/json">{json}</script>
+<script src="viewer/viewer.js"></script>
+</body></html>
+"#
+    );
+    s
+}
+
+fn escape(text: &str) -> String {
+    text.replace('&', "&amp;")
+        .replace('<', "&lt;")
+        .replace('>', "&gt;")
+        .replace('"', "&quot;")
+}
+
+/// Standard base64 with padding.
+fn base64(bytes: &[u8]) -> String {
+    const ABC: &[u8; 64] = b"ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
+    let mut out = String::with_capacity(bytes.len().div_ceil(3) * 4);
+    for chunk in bytes.chunks(3) {
+        let b = [
+            chunk[0],
+            *chunk.get(1).unwrap_or(&0),
+            *chunk.get(2).unwrap_or(&0),
+        ];
+        let n = u32::from(b[0]) << 16 | u32::from(b[1]) << 8 | u32::from(b[2]);
+        for k in 0..4 {
+            if k <= chunk.len() {
+                out.push(char::from(ABC[(n >> (18 - 6 * k) & 63) as usize]));
+            } else {
+                out.push('=');
+            }
+        }
+    }
+    out
+}
+
+#[cfg(test)]
+mod tests {
+    #[test]
+    fn base64_matches_the_standard() {
+        assert_eq!(super::base64(b""), "");
+        assert_eq!(super::base64(b"f"), "Zg==");
+        assert_eq!(super::base64(b"fo"), "Zm8=");
+        assert_eq!(super::base64(b"foo"), "Zm9v");
+        assert_eq!(super::base64(b"foobar"), "Zm9vYmFy");
+    }
+}
