@@ -3,7 +3,10 @@
 #   - Debian packages: blender (3.4, for the Blender-script tests) and
 #     python3-numpy (needed by Debian Blender's glTF importer);
 #   - a Python venv at .venv/ with requirements-dev.txt (bpy 5.0.1, numpy, pytest);
-#   - the Khronos glTF-Validator (npm gltf-validator) in tests/validator/node_modules.
+#   - the Khronos glTF-Validator (npm gltf-validator) in tests/validator/node_modules;
+#   - Debian's chromium and, from the committed package-lock.json files, the
+#     viewer's build tools (three, esbuild: viewer/node_modules) and
+#     playwright-core (tests/browser/node_modules) for the browser tests.
 # Run as root on Debian (or with sudo available). Usage: scripts/setup.sh
 set -euo pipefail
 
@@ -20,7 +23,7 @@ if [ "$(id -u)" -ne 0 ]; then
 fi
 
 # ---------------------------------------------------------------- apt packages
-APT_PKGS=(blender python3-numpy)
+APT_PKGS=(blender python3-numpy chromium)
 missing=()
 for p in "${APT_PKGS[@]}"; do
     if ! dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed"; then
@@ -87,9 +90,25 @@ else
     (cd "$VAL" && npm ci --no-audit --no-fund)
 fi
 
+# ---------------------------------------------------------------- viewer and browser tests
+# npm ci from the committed lock files, again only when a lock file changed.
+for dir in viewer tests/browser; do
+    lock="$ROOT/$dir/package-lock.json"
+    stamp="$ROOT/$dir/node_modules/.kindred-lock.sha256"
+    want="$(sha256sum "$lock" | cut -d' ' -f1)"
+    if [ -f "$stamp" ] && [ "$(cat "$stamp")" = "$want" ]; then
+        say "npm packages of $dir up to date"
+    else
+        say "npm ci in $dir"
+        (cd "$ROOT/$dir" && npm ci --no-audit --no-fund)
+        echo "$want" > "$stamp"
+    fi
+done
+command -v chromium >/dev/null 2>&1 || die "chromium not on PATH after install"
+
 # ---------------------------------------------------------------- .gitignore
 touch "$ROOT/.gitignore"
-for line in "/.venv" "/tests/validator/node_modules/"; do  # /.venv: a folder or a link
+for line in "/.venv" "/tests/validator/node_modules/" "/viewer/node_modules/" "/tests/browser/node_modules/"; do  # /.venv: a folder or a link
     if ! grep -qxF "$line" "$ROOT/.gitignore"; then
         say "adding $line to .gitignore"
         # keep a final newline before appending

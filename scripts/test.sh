@@ -3,7 +3,7 @@
 # (scripts/setup.sh: Debian's Blender, a venv with bpy 5.0.1, the Khronos
 # glTF-Validator), checks formatting and lints, then runs the Rust tests
 # (unit + the single integration binary) and the Blender-script tests in both
-# Blenders.
+# Blenders, and the web viewer in Debian's chromium (tests/browser).
 set -euo pipefail
 cd "$(dirname "${BASH_SOURCE[0]}")/.."
 
@@ -19,3 +19,5 @@ echo "[test] cargo build --release (for the Blender tests)"
 cargo build --release --locked --bin kindred
 echo "[test] Blender scripts (Debian Blender and PyPI bpy)"
 .venv/bin/python -m pytest -q tests/blender
+echo "[test] web viewer in headless chromium (tests/browser)"
+node --test --test-concurrency=1 tests/browser/

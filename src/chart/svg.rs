@@ -129,7 +129,7 @@ pub fn write(manifest: &Manifest, t: &Trait) -> String {
     ));
     let _ = writeln!(
         s,
-        "<text x=\"{LEFT:.0}\" y=\"24\" font-size=\"16\" font-weight=\"bold\">{}: {} = {}</text>",
+        "<text class=\"heading\" x=\"{LEFT:.0}\" y=\"24\" font-size=\"16\" font-weight=\"bold\">{}: {} = {}</text>",
         escape(&manifest.lineage),
         escape(&t.gene),
         escape(&t.allele)

@@ -7,18 +7,19 @@ use super::measure::crossings_among;
 use super::{CLEARANCE, Connector, EPS, Kind};
 use crate::genetics::pedigree::Pedigree;
 
+/// One couple's children in one row: the bar over them.
+struct Bar {
+    couple: usize,
+    gap: u32,
+    mid: [f64; 2],
+    lo: f64,
+    hi: f64,
+    kids: Vec<usize>,
+}
+
 /// The connectors of a laid-out pedigree (see the module docs).
 pub fn connectors(pedigree: &Pedigree, positions: &[[f64; 2]]) -> Vec<Connector> {
     let mut out = Vec::new();
-    // Families with children, by the gap their bar lies in.
-    struct Bar {
-        couple: usize,
-        gap: u32,
-        mid: [f64; 2],
-        lo: f64,
-        hi: f64,
-        kids: Vec<usize>,
-    }
     let mut bars: Vec<Bar> = Vec::new();
     for (ci, c) in pedigree.couples.iter().enumerate() {
         let (f, m) = (positions[c.father], positions[c.mother]);
@@ -98,42 +99,68 @@ pub fn connectors(pedigree: &Pedigree, positions: &[[f64; 2]]) -> Vec<Connector>
             end += 1;
         }
         let cluster = &bars[start..end];
-        let levels = cluster.len();
-        let height = |level: usize, gap: u32| {
-            f64::from(gap)
-                + CLEARANCE
-                + (1.0 - 2.0 * CLEARANCE) * (level as f64 + 1.0) / (levels as f64 + 1.0)
-        };
-        let draw = |perm: &[usize]| -> Vec<Connector> {
-            cluster
-                .iter()
-                .zip(perm)
-                .flat_map(|(bar, &level)| segments(bar, height(level, bar.gap)))
-                .collect()
-        };
-        let mut best: Vec<usize> = (0..levels).collect();
-        if levels > 1 {
-            let mut best_q = (usize::MAX, usize::MAX);
-            let mut perm: Vec<usize> = (0..levels).collect();
-            let mut try_perm = |perm: &[usize]| {
-                let q = crossings_among(&draw(perm));
-                if q < best_q {
-                    best_q = q;
-                    best = perm.to_vec();
-                }
-            };
-            if levels <= 6 {
-                permutations(&mut perm, 0, &mut try_perm);
-            } else {
-                try_perm(&perm);
-                let reversed: Vec<usize> = perm.iter().rev().copied().collect();
-                try_perm(&reversed);
+        // Small clusters: every order of distinct levels, the one crossing
+        // least. Big ones (crowds): greedy interval colouring, so that the
+        // levels are as few as the deepest overlap.
+        let (best, levels) = if cluster.len() <= MAX_PERMUTED {
+            let n = cluster.len();
+            let mut best: Vec<usize> = (0..n).collect();
+            if n > 1 {
+                let mut best_q = (usize::MAX, usize::MAX);
+                let mut perm: Vec<usize> = (0..n).collect();
+                permutations(&mut perm, 0, &mut |perm: &[usize]| {
+                    let q = crossings_among(&draw(cluster, perm, n, &segments));
+                    if q < best_q {
+                        best_q = q;
+                        best = perm.to_vec();
+                    }
+                });
             }
-        }
-        out.extend(draw(&best));
+            (best, n)
+        } else {
+            let mut ends: Vec<f64> = Vec::new();
+            let levels: Vec<usize> = cluster
+                .iter()
+                .map(|bar| match ends.iter().position(|&e| e < bar.lo - EPS) {
+                    Some(k) => {
+                        ends[k] = bar.hi;
+                        k
+                    }
+                    None => {
+                        ends.push(bar.hi);
+                        ends.len() - 1
+                    }
+                })
+                .collect();
+            (levels, ends.len())
+        };
+        out.extend(draw(cluster, &best, levels, &segments));
         start = end;
     }
     out
+}
+
+/// Clusters of overlapping bars up to this size try every order of levels.
+const MAX_PERMUTED: usize = 6;
+
+/// The segments of a cluster's bars, bar `i` at level `level[i]` of
+/// `levels` evenly spaced in the band of its gap.
+fn draw(
+    cluster: &[Bar],
+    level: &[usize],
+    levels: usize,
+    segments: &dyn Fn(&Bar, f64) -> Vec<Connector>,
+) -> Vec<Connector> {
+    cluster
+        .iter()
+        .zip(level)
+        .flat_map(|(bar, &k)| {
+            let y = f64::from(bar.gap)
+                + CLEARANCE
+                + (1.0 - 2.0 * CLEARANCE) * (k as f64 + 1.0) / (levels as f64 + 1.0);
+            segments(bar, y)
+        })
+        .collect()
 }
 
 /// Calls `f` with every permutation of `v[k..]` (Heap-free recursion, in a

@@ -117,7 +117,9 @@ pub fn lay_out(pedigree: &Pedigree) -> Layout {
 struct Tree<'a> {
     pedigree: &'a Pedigree,
     spouses: Vec<Vec<usize>>,
-    /// Row of each person's blocks: people by row.
+    /// Couples each person is a parent in.
+    couples_of: Vec<Vec<usize>>,
+    /// People by row.
     by_row: Vec<Vec<usize>>,
 }
 
@@ -129,9 +131,12 @@ impl<'a> Tree<'a> {
     fn new(pedigree: &'a Pedigree) -> Self {
         let n = pedigree.persons.len();
         let mut spouses: Vec<Vec<usize>> = vec![Vec::new(); n];
-        for c in &pedigree.couples {
+        let mut couples_of: Vec<Vec<usize>> = vec![Vec::new(); n];
+        for (ci, c) in pedigree.couples.iter().enumerate() {
             spouses[c.father].push(c.mother);
             spouses[c.mother].push(c.father);
+            couples_of[c.father].push(ci);
+            couples_of[c.mother].push(ci);
         }
         let rows = pedigree.generation.iter().max().map_or(0, |g| g + 1) as usize;
         let mut by_row = vec![Vec::new(); rows];
@@ -141,6 +146,7 @@ impl<'a> Tree<'a> {
         Tree {
             pedigree,
             spouses,
+            couples_of,
             by_row,
         }
     }
@@ -186,13 +192,17 @@ impl<'a> Tree<'a> {
         let in_row = |p: usize, q: usize| self.row_of(p) == self.row_of(q);
         // Sibships by parent couple, in index order.
         let mut sibships: Vec<(usize, Vec<usize>)> = Vec::new();
+        let mut sibship_at = std::collections::HashMap::new();
         let mut loose: Vec<usize> = Vec::new();
         for &p in members {
             match pedigree.parents[p] {
-                Some(c) => match sibships.iter_mut().find(|(k, _)| *k == c) {
-                    Some((_, s)) => s.push(p),
-                    None => sibships.push((c, vec![p])),
-                },
+                Some(c) => {
+                    let k = *sibship_at.entry(c).or_insert_with(|| {
+                        sibships.push((c, Vec::new()));
+                        sibships.len() - 1
+                    });
+                    sibships[k].1.push(p);
+                }
                 None => loose.push(p),
             }
         }
@@ -211,6 +221,11 @@ impl<'a> Tree<'a> {
                 Some(&q) => attached.push((p, q)),
                 None => free.push(p),
             }
+        }
+        let mut outsiders: std::collections::HashMap<usize, Vec<usize>> =
+            std::collections::HashMap::new();
+        for &(o, q) in &attached {
+            outsiders.entry(q).or_default().push(o);
         }
         let sibship_key = |c: usize| self.midpoint(x, c);
         let block_of_parent = |q: usize| pedigree.parents[q];
@@ -232,18 +247,14 @@ impl<'a> Tree<'a> {
             let half = order.len() as f64 / 2.0;
             let mut block = Vec::new();
             for (i, &(pl, s)) in order.iter().enumerate() {
-                let outs: Vec<usize> = attached
-                    .iter()
-                    .filter(|&&(_, q)| q == s)
-                    .map(|&(o, _)| o)
-                    .collect();
+                let outs: &[usize] = outsiders.get(&s).map_or(&[], Vec::as_slice);
                 let left = pl < 0.0 || (pl == 0.0 && (i as f64) + 0.5 < half);
                 if left {
-                    block.extend(&outs);
+                    block.extend(outs);
                     block.push(s);
                 } else {
                     block.push(s);
-                    block.extend(&outs);
+                    block.extend(outs);
                 }
             }
             blocks.push((key, sibs[0], block));
@@ -324,11 +335,9 @@ impl<'a> Tree<'a> {
     }
 
     fn children_of(&self, p: usize) -> impl Iterator<Item = usize> + '_ {
-        self.pedigree
-            .couples
+        self.couples_of[p]
             .iter()
-            .filter(move |c| c.father == p || c.mother == p)
-            .flat_map(|c| c.children.iter().copied())
+            .flat_map(|&c| self.pedigree.couples[c].children.iter().copied())
     }
 
     /// x of everyone for rows in a given order.
@@ -396,11 +405,7 @@ impl<'a> Tree<'a> {
                     weight += 1.0;
                 }
                 // Over its children, beside its spouse.
-                for c in pedigree
-                    .couples
-                    .iter()
-                    .filter(|c| c.father == p || c.mother == p)
-                {
+                for c in self.couples_of[p].iter().map(|&c| &pedigree.couples[c]) {
                     if c.children.is_empty() {
                         continue;
                     }

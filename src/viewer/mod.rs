@@ -189,7 +189,7 @@ fn html(manifest: &Manifest, svg: &str, data: &Value) -> String {
         s,
         r#"<!doctype html>
 <html lang="en"><head><meta charset="utf-8"><title>kindred: {title}</title>
-<meta name="viewport" content="width=device-width, initial-scale=1">
+<meta name="viewport" content="width=device-width, initial-scale=1"><link rel="icon" href="data:,">
 <style>{STYLE}</style></head>
 <body>
 <header><h1>kindred: {title}</h1>

@@ -43,6 +43,8 @@ function applyTrait(i) {
   });
   svg.dataset.gene = t.gene;
   svg.dataset.allele = t.allele;
+  const heading = svg.querySelector('.heading');
+  if (heading) heading.textContent = `${data.lineage}: ${t.gene} = ${t.allele}`;
   for (const v of views) v.highlight(t.gene);
 }
 
@@ -236,7 +238,6 @@ function pick(id) {
   for (const g of symbols.values()) g.classList.remove('selected', 'selected-b');
   symbols.get(selected[0]).classList.add('selected');
   if (selected[1]) symbols.get(selected[1]).classList.add('selected-b');
-  if (!second) compare.checked && viewB.info.replaceChildren();
   view.show(index).catch((e) => {
     say(`${id}: ${e.message}`);
     view.root.dataset.error = e.message;

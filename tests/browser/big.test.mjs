@@ -1,0 +1,58 @@
+// A 10,000-individual output opens in the viewer in under 3 s: a real
+// `kindred run` of scripts/make_lineage.py's 10,000-person lineage, its
+// page served by `kindred view --serve`, timed from navigation to the
+// chart drawn and the page ready; then one individual's mesh is loaded.
+import { test, before, after } from 'node:test';
+import assert from 'node:assert/strict';
+import path from 'node:path';
+import { spawnSync } from 'node:child_process';
+import { ROOT, kindred, scratch, launch, serve, canvasStats } from './helpers.mjs';
+
+const N = 10000;
+let browser;
+let out;
+
+before(async () => {
+  const toml = path.join(ROOT, 'examples/.bench/n10000.toml');
+  const r = spawnSync('python3', ['scripts/make_lineage.py', String(N), toml], { cwd: ROOT, encoding: 'utf8' });
+  assert.equal(r.status, 0, r.stderr);
+  out = path.join(scratch('n10000'), 'out');
+  kindred('run', toml, '--quiet', '--out', out);
+  kindred('view', out);
+  browser = await launch();
+});
+
+after(async () => { if (browser) await browser.close(); });
+
+test(`a ${N}-individual output opens in under 3 s`, async () => {
+  const server = await serve(out);
+  try {
+    const page = await browser.newPage({ viewport: { width: 1500, height: 900 } });
+    const errors = [];
+    page.on('console', (m) => { if (m.type() === 'error') errors.push(m.text()); });
+    page.on('pageerror', (e) => errors.push(String(e)));
+    const t0 = Date.now();
+    await page.goto(server.url, { waitUntil: 'load' });
+    await page.waitForFunction(() => document.body.dataset.ready === 'true');
+    // One frame painted after ready.
+    await page.evaluate(() => new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r))));
+    const ms = Date.now() - t0;
+    console.log(`# ${N} individuals: page ready and painted in ${ms} ms`);
+    const count = await page.$$eval('#chart g.person', (gs) => gs.length);
+    assert.equal(count, N);
+    assert.ok(ms < 3000, `opened in ${ms} ms`);
+    // Only the clicked GLB is read.
+    const glbs = [];
+    page.on('request', (q) => { if (q.url().endsWith('.glb')) glbs.push(q.url()); });
+    const id = await page.$eval('#chart g.person:last-child', (g) => g.dataset.id);
+    await page.evaluate((who) => window.kindredViewer.pick(who), id);
+    await page.waitForFunction((who) => document.getElementById('view-a').dataset.loaded === who, id, { timeout: 30000 });
+    const s = await canvasStats(page, '#view-a canvas');
+    assert.ok(s.painted > s.total * 0.05, 'the last individual is drawn');
+    assert.equal(glbs.length, 1, `GLBs fetched: ${glbs.join(', ')}`);
+    assert.deepEqual(errors, []);
+    await page.close();
+  } finally {
+    server.stop();
+  }
+});
