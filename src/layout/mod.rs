@@ -417,8 +417,9 @@ impl<'a> Tree<'a> {
                     weight += 1.0;
                 }
                 if weight == 0.0 {
-                    sum = x[p];
+                    // No family here: stay put, giving way to everyone.
                     weight = 1e-3;
+                    sum = x[p] * weight;
                 }
                 wish.push((p, sum / weight, weight));
                 // Spouses side by side stay one slot apart, whatever their

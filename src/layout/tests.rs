@@ -257,3 +257,20 @@ fn isotonic_keeps_gaps_and_wishes() {
         vec![1.5, 2.5]
     );
 }
+
+#[test]
+fn a_founder_without_family_stays_in_place() {
+    // A single founder beside a couple: the lone one has no wish at all,
+    // and the sweeps must not move it anywhere (they once scaled it away).
+    let persons = vec![
+        founder("a", Sex::Male),
+        founder("b", Sex::Female),
+        founder("lone", Sex::Male),
+        child("c"),
+    ];
+    let pedigree = Pedigree::new(persons, vec![couple(0, 1, &[3])]).expect("valid");
+    let drawing = lay_out(&pedigree);
+    check_rules(&pedigree, &drawing);
+    let width = drawing.positions.iter().map(|p| p[0]).fold(0.0, f64::max);
+    assert!(width < 5.0, "{:?}", drawing.positions);
+}

@@ -104,15 +104,35 @@ pub fn write(out: &Path, spec: Option<&str>, file_meshes: bool) -> Result<Writte
     if !all.contains(&chart.followed) {
         all.insert(0, chart.followed.clone());
     }
+    // Compact per person (a 10,000-person page stays small): alleles as
+    // one flat list in `genes` order, origins as one string ("PM" per gene).
+    let genes: Vec<String> = manifest
+        .individuals
+        .iter()
+        .flat_map(|e| e.genotype.keys().cloned())
+        .collect::<std::collections::BTreeSet<_>>()
+        .into_iter()
+        .collect();
     let people: Vec<Value> = manifest
         .individuals
         .iter()
         .zip(&numbers)
         .map(|(e, n)| {
+            let alleles: Vec<&str> = genes
+                .iter()
+                .flat_map(|g| match e.genotype.get(g) {
+                    Some([p, m]) => [p.as_str(), m.as_str()],
+                    None => ["?", "?"],
+                })
+                .collect();
+            let origin: String = genes
+                .iter()
+                .map(|g| e.origin.get(g).map_or("--", String::as_str))
+                .collect();
             json!({
                 "id": e.id, "sex": e.sex, "generation": e.generation, "founder": e.founder,
                 "father": e.father, "mother": e.mother, "mesh": e.mesh, "number": n,
-                "genotype": e.genotype, "hidden": e.hidden, "origin": e.origin,
+                "alleles": alleles, "hidden": e.hidden, "origin": origin,
             })
         })
         .collect();
@@ -135,6 +155,7 @@ pub fn write(out: &Path, spec: Option<&str>, file_meshes: bool) -> Result<Writte
     let initial = all.iter().position(|t| *t == chart.followed).unwrap_or(0);
     let data = json!({
         "lineage": manifest.lineage,
+        "genes": genes,
         "people": people,
         "traits": trait_list,
         "initial": initial,

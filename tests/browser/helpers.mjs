@@ -50,9 +50,9 @@ export async function openPage(browser, url, viewport = { width: 1500, height: 9
 }
 
 // `kindred view OUT --serve --port 0`; resolves to { url, stop }.
-export function serve(out) {
+export function serve(out, extra = []) {
   return new Promise((resolve, reject) => {
-    const child = spawn(KINDRED, ['view', out, '--serve', '--port', '0'], { cwd: ROOT });
+    const child = spawn(KINDRED, ['view', out, ...extra, '--serve', '--port', '0'], { cwd: ROOT });
     let text = '';
     child.stdout.on('data', (d) => {
       text += d;
@@ -64,7 +64,8 @@ export function serve(out) {
 }
 
 // Statistics of a view's WebGL canvas, read back in the page: how many
-// pixels differ from the clear colour, and a 32x32 thumbnail to compare.
+// pixels differ from the clear colour, how many are tinted red (a gene's
+// zone), and a 32x32 thumbnail to compare.
 export async function canvasStats(page, selector) {
   return page.evaluate((sel) => {
     const src = document.querySelector(sel);
@@ -79,10 +80,13 @@ export async function canvasStats(page, selector) {
     gb.drawImage(src, 0, 0);
     const d = gb.getImageData(0, 0, big.width, big.height).data;
     let painted = 0;
+    let tinted = 0;
     for (let i = 0; i < d.length; i += 4) {
       if (Math.abs(d[i] - 0xee) + Math.abs(d[i + 1] - 0xee) + Math.abs(d[i + 2] - 0xea) > 24) painted++;
+      // A gene's zone is tinted red (green and blue scaled down).
+      if (d[i] - d[i + 1] > 60 && d[i] - d[i + 2] > 60) tinted++;
     }
-    return { painted, total: d.length / 4, small };
+    return { painted, tinted, total: d.length / 4, small };
   }, selector);
 }
 

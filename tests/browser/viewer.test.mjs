@@ -28,7 +28,7 @@ before(async () => {
 after(async () => { if (browser) await browser.close(); });
 
 async function showAndWait(page, id, view = 'view-a') {
-  await page.click(`#chart g.person[data-id="${id}"] .symbol`);
+  await page.click(`#chart g.person[data-id="${id}"]`);
   await page.waitForFunction(([v, who]) => {
     const el = document.getElementById(v);
     return el.dataset.loaded === who || el.dataset.error;
@@ -77,7 +77,7 @@ test('file:// page: one symbol per individual, filled as kindred pedigree says, 
 });
 
 test('served page: side by side, and the gene picker recolours the chart and the zone', async () => {
-  const server = await serve(out);
+  const server = await serve(out, ['--trait', 'chin_width']);
   try {
     const { page, errors } = await openPage(browser, server.url);
     await showAndWait(page, 'tom');
@@ -101,7 +101,9 @@ test('served page: side by side, and the gene picker recolours the chart and the
     const gene = data.traits[other].gene;
     await page.waitForFunction((g) => document.getElementById('view-a').dataset.zone === g, gene);
     const after = await canvasStats(page, '#view-a canvas');
-    assert.ok(difference(before, after) > 0.05, `the ${gene} zone is tinted on the mesh`);
+    // chin_width's zone was tinted; now the other gene's is instead.
+    assert.ok(before.tinted > 20, `the chin_width zone is tinted: ${before.tinted} pixels`);
+    assert.notEqual(after.tinted, before.tinted, `the ${gene} zone replaces it`);
     assert.deepEqual(errors, []);
     await page.close();
   } finally {

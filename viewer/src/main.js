@@ -51,12 +51,15 @@ function applyTrait(i) {
 // ------------------------------------------------------------ genotype panel
 // Where an allele came from: walk "origin" (which homolog of the parent it
 // was copied from) up to a founder, as `kindred inspect` does.
+const geneIndex = new Map(data.genes.map((g, i) => [g, i]));
 function chain(person, gene, slot) {
   const out = [];
+  const g = geneIndex.get(gene);
   let at = person;
   let side = slot;
   while (at.father && at.mother) {
-    const from = (at.origin[gene] || 'PM')[side === 'P' ? 0 : 1];
+    const from = at.origin[2 * g + (side === 'P' ? 0 : 1)];
+    if (from !== 'P' && from !== 'M') break;
     at = people[indexOf.get(side === 'P' ? at.father : at.mother)];
     out.push(at.id);
     side = from;
@@ -81,7 +84,8 @@ function infoPanel(person) {
   for (const h of ['gene', 'paternal allele', 'maternal allele']) head.append(el('th', {}, h));
   table.append(head);
   const hidden = person.hidden || {};
-  for (const [gene, pair] of Object.entries(person.genotype)) {
+  data.genes.forEach((gene, g) => {
+    const pair = [person.alleles[2 * g], person.alleles[2 * g + 1]];
     const tr = el('tr', { 'data-gene': gene });
     tr.append(el('td', {}, gene));
     ['P', 'M'].forEach((slot, k) => {
@@ -93,7 +97,7 @@ function infoPanel(person) {
     });
     if (currentTrait && gene === currentTrait.gene) tr.classList.add('picked');
     table.append(tr);
-  }
+  });
   box.append(table);
   const list = Object.entries(hidden).flatMap(([g, as]) => as.map((a) => `${g}: ${a}`));
   box.append(el('h3', {}, 'carries hidden'));
@@ -202,8 +206,8 @@ class View {
       for (const [v, w] of zone) {
         const i = v - start;
         if (i < 0 || i >= n) continue;
-        colours[i * 3 + 1] = 1 - 0.8 * w;
-        colours[i * 3 + 2] = 1 - 0.8 * w;
+        colours[i * 3 + 1] = 1 - 0.9 * w;
+        colours[i * 3 + 2] = 1 - 0.9 * w;
       }
       mesh.geometry.setAttribute('color', new THREE.BufferAttribute(colours, 3));
       if (!mesh.userData.ownMaterial) {
@@ -226,6 +230,8 @@ const compare = document.getElementById('compare');
 compare.addEventListener('change', () => {
   document.getElementById('view-b').hidden = !compare.checked;
   document.body.classList.toggle('comparing', compare.checked);
+  // The views' canvases changed size: draw them again at the new size.
+  for (const v of views) if (v.model) v.render();
 });
 
 let selected = [];
