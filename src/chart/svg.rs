@@ -21,6 +21,10 @@ const ROW: f64 = 132.0;
 const R: f64 = 15.0;
 const LEFT: f64 = 56.0;
 const TOP: f64 = 64.0;
+/// A hidden carrier's dot (the viewer copies these two marks).
+pub const DOT: &str = "<circle class=\"dot\" r=\"4.5\"/>";
+/// The line through an unknown's symbol.
+pub const SLASH: &str = "<line class=\"slash\" x1=\"-21\" y1=\"21\" x2=\"21\" y2=\"-21\"/>";
 
 /// Roman numeral of a generation row (0 -> I).
 pub fn roman(row: u32) -> String {
@@ -135,40 +139,34 @@ pub fn write(manifest: &Manifest, t: &Trait) -> String {
         escape(&t.allele)
     );
     legend(&mut s);
-    // Connectors, ends inside a symbol trimmed to its edge.
-    let centres: Vec<[f64; 2]> = people.iter().map(|e| e.layout).collect();
-    s.push_str("<g class=\"connectors\">\n");
+    // Connectors, ends inside a symbol trimmed to its edge; one path per
+    // kind (a 10,000-person chart stays a light page).
+    let key = |p: [f64; 2]| ((p[0] * 1e6).round() as i64, (p[1] * 1e6).round() as i64);
+    let centres: std::collections::HashSet<(i64, i64)> =
+        people.iter().map(|e| key(e.layout)).collect();
+    let mut paths: std::collections::BTreeMap<&str, String> = std::collections::BTreeMap::new();
     for seg in manifest.connectors.iter().flatten() {
-        let (mut a, mut b) = (seg.from, seg.to);
+        let (a, b) = (seg.from, seg.to);
         let (dx, dy) = ((b[0] - a[0]) * UNIT, (b[1] - a[1]) * ROW);
         let len = (dx * dx + dy * dy).sqrt();
         if len < 1e-9 {
             continue;
         }
-        let at_person = |p: [f64; 2]| {
-            centres
-                .iter()
-                .any(|c| (c[0] - p[0]).abs() < 1e-6 && (c[1] - p[1]).abs() < 1e-6)
-        };
         let (mut ax, mut ay, mut bx, mut by) = (px(a[0]), py(a[1]), px(b[0]), py(b[1]));
-        if at_person(a) {
+        if centres.contains(&key(a)) {
             ax += dx / len * R;
             ay += dy / len * R;
         }
-        if at_person(b) {
+        if centres.contains(&key(b)) {
             bx -= dx / len * R;
             by -= dy / len * R;
         }
-        (a, b) = ([ax, ay], [bx, by]);
-        let _ = writeln!(
-            s,
-            "<line class=\"line {}\" x1=\"{:.1}\" y1=\"{:.1}\" x2=\"{:.1}\" y2=\"{:.1}\"/>",
-            escape(&seg.kind),
-            a[0],
-            a[1],
-            b[0],
-            b[1]
-        );
+        let d = paths.entry(seg.kind.as_str()).or_default();
+        let _ = write!(d, "M{ax:.1} {ay:.1}L{bx:.1} {by:.1}");
+    }
+    s.push_str("<g class=\"connectors\">\n");
+    for (kind, d) in &paths {
+        let _ = writeln!(s, "<path class=\"line {}\" d=\"{d}\"/>", escape(kind));
     }
     s.push_str("</g>\n<g class=\"rows\">\n");
     for g in 0..rows {
@@ -188,27 +186,19 @@ pub fn write(manifest: &Manifest, t: &Trait) -> String {
         let founder = if e.founder { " founder" } else { "" };
         let _ = write!(
             s,
-            "<g class=\"person {}{founder}\" data-id=\"{}\" data-number=\"{number}\" data-sex=\"{}\" data-status=\"{}\" transform=\"translate({x:.1},{y:.1})\">",
+            "<g class=\"person {}{founder}\" data-id=\"{}\" data-status=\"{}\" transform=\"translate({x:.1},{y:.1})\">",
             st.as_str(),
             escape(&e.id),
-            escape(&e.sex),
             st.as_str()
         );
-        let _ = write!(
-            s,
-            "<title>{number} {}: {}</title>",
-            escape(&e.id),
-            describe(st, t)
-        );
         s.push_str(&symbol(&e.sex));
-        let _ = write!(
-            s,
-            "<circle class=\"dot\" r=\"4.5\"/><line class=\"slash\" x1=\"{:.1}\" y1=\"{:.1}\" x2=\"{:.1}\" y2=\"{:.1}\"/>",
-            -R - 6.0,
-            R + 6.0,
-            R + 6.0,
-            -R - 6.0
-        );
+        // Marks only where they show (the viewer adds them when it
+        // recolours): a 10,000-person chart keeps few elements.
+        match st {
+            Status::Carrier => s.push_str(DOT),
+            Status::Unknown => s.push_str(SLASH),
+            Status::Expresses | Status::Clear => {}
+        }
         let _ = writeln!(
             s,
             "<text class=\"name\" y=\"{:.1}\">{}</text><text class=\"number\" y=\"{:.1}\">{number}</text></g>",
@@ -238,16 +228,6 @@ fn symbol(sex: &str) -> String {
                 -d, -d
             )
         }
-    }
-}
-
-fn describe(st: Status, t: &Trait) -> String {
-    let (g, a) = (escape(&t.gene), escape(&t.allele));
-    match st {
-        Status::Expresses => format!("expresses {g} {a}"),
-        Status::Carrier => format!("carries {g} {a} hidden"),
-        Status::Clear => format!("does not carry {g} {a}"),
-        Status::Unknown => format!("{g} unknown"),
     }
 }
 

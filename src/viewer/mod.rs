@@ -113,18 +113,37 @@ pub fn write(out: &Path, spec: Option<&str>, file_meshes: bool) -> Result<Writte
         .collect::<std::collections::BTreeSet<_>>()
         .into_iter()
         .collect();
+    // Allele labels once, people by index into them.
+    let mut labels: Vec<String> = Vec::new();
+    let mut label_at: std::collections::HashMap<String, usize> = std::collections::HashMap::new();
+    let mut intern = |a: &str| -> usize {
+        if let Some(&k) = label_at.get(a) {
+            return k;
+        }
+        labels.push(a.to_string());
+        label_at.insert(a.to_string(), labels.len() - 1);
+        labels.len() - 1
+    };
+    let unknown = intern("?");
+    let allele_ids: Vec<Vec<usize>> = manifest
+        .individuals
+        .iter()
+        .map(|e| {
+            genes
+                .iter()
+                .flat_map(|g| match e.genotype.get(g) {
+                    Some([p, m]) => [intern(p), intern(m)],
+                    None => [unknown, unknown],
+                })
+                .collect()
+        })
+        .collect();
     let people: Vec<Value> = manifest
         .individuals
         .iter()
         .zip(&numbers)
-        .map(|(e, n)| {
-            let alleles: Vec<&str> = genes
-                .iter()
-                .flat_map(|g| match e.genotype.get(g) {
-                    Some([p, m]) => [p.as_str(), m.as_str()],
-                    None => ["?", "?"],
-                })
-                .collect();
+        .zip(&allele_ids)
+        .map(|((e, n), alleles)| {
             let origin: String = genes
                 .iter()
                 .map(|g| e.origin.get(g).map_or("--", String::as_str))
@@ -156,6 +175,7 @@ pub fn write(out: &Path, spec: Option<&str>, file_meshes: bool) -> Result<Writte
     let data = json!({
         "lineage": manifest.lineage,
         "genes": genes,
+        "labels": labels,
         "people": people,
         "traits": trait_list,
         "initial": initial,

@@ -43,7 +43,7 @@ test('file:// page: one symbol per individual, filled as kindred pedigree says, 
     id: g.dataset.id,
     status: g.dataset.status,
     fill: getComputedStyle(g.querySelector('.symbol')).fill,
-    dot: getComputedStyle(g.querySelector('.dot')).display,
+    dot: g.querySelector('.dot') ? getComputedStyle(g.querySelector('.dot')).display : 'none',
     shape: g.querySelector('.symbol').tagName,
   })));
   assert.equal(symbols.length, manifest.individuals.length);

@@ -157,7 +157,18 @@ fn the_case2_chin_chart_agrees_with_kindred_inspect_for_everyone() {
         assert!(svg.contains(&format!(">{row}</text>")), "row {row}");
     }
     let connectors = manifest["connectors"].as_array().expect("connectors").len();
-    assert_eq!(svg.matches("<line class=\"line ").count(), connectors);
+    let paths: usize = svg
+        .split("<path class=\"line ")
+        .skip(1)
+        .map(|p| p[..p.find("/>").expect("path end")].matches('M').count())
+        .sum();
+    assert_eq!(paths, connectors);
+    // Marks where they show: a dot for each carrier, no line through.
+    assert_eq!(
+        svg.matches("<circle class=\"dot\"").count(),
+        carriers + 4,
+        "carriers and the legend's four"
+    );
     golden("pedigree/case2_chin_width.svg", &svg);
 }
 

@@ -30,6 +30,12 @@ data.traits.forEach((t, i) => {
 select.value = String(data.initial);
 select.addEventListener('change', () => applyTrait(Number(select.value)));
 
+function addMark(g, tag, attrs) {
+  const m = document.createElementNS('http://www.w3.org/2000/svg', tag);
+  for (const [k, v] of Object.entries(attrs)) m.setAttribute(k, v);
+  g.querySelector('.symbol').after(m);
+}
+
 function applyTrait(i) {
   const t = data.traits[i];
   currentTrait = t;
@@ -37,6 +43,12 @@ function applyTrait(i) {
     const g = symbols.get(p.id);
     if (!g) return;
     const cls = CLASSES[t.status[k]];
+    // kindred writes a carrier's dot and an unknown's line only where they
+    // show: add them when a status needs them.
+    if (cls === 'carrier' && !g.querySelector('.dot')) addMark(g, 'circle', { class: 'dot', r: '4.5' });
+    if (cls === 'unknown' && !g.querySelector('.slash')) {
+      addMark(g, 'line', { class: 'slash', x1: '-21', y1: '21', x2: '21', y2: '-21' });
+    }
     g.classList.remove('expresses', 'carrier', 'clear', 'unknown');
     g.classList.add(cls);
     g.dataset.status = cls;
@@ -85,7 +97,7 @@ function infoPanel(person) {
   table.append(head);
   const hidden = person.hidden || {};
   data.genes.forEach((gene, g) => {
-    const pair = [person.alleles[2 * g], person.alleles[2 * g + 1]];
+    const pair = [data.labels[person.alleles[2 * g]], data.labels[person.alleles[2 * g + 1]]];
     const tr = el('tr', { 'data-gene': gene });
     tr.append(el('td', {}, gene));
     ['P', 'M'].forEach((slot, k) => {
