@@ -47,6 +47,11 @@ impl Chart {
         svg::write(&self.manifest, &self.followed)
     }
 
+    /// The chart as SVG text, without labels when `labels` is false.
+    pub fn svg_with(&self, labels: bool) -> String {
+        svg::write_with(&self.manifest, &self.followed, labels)
+    }
+
     /// One line per individual: pedigree number, id, status.
     pub fn table(&self) -> String {
         let numbers = svg::numbers(&self.manifest);

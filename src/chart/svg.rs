@@ -94,6 +94,13 @@ fn py(y: f64) -> f64 {
 
 /// Writes the chart of `manifest` following `t`.
 pub fn write(manifest: &Manifest, t: &Trait) -> String {
+    write_with(manifest, t, true)
+}
+
+/// [`write()`], with or without the name and number under each symbol (the
+/// viewer draws them itself, near the view, for crowds: 20,000 SVG texts
+/// are most of a 10,000-person page's load time).
+pub fn write_with(manifest: &Manifest, t: &Trait, labels: bool) -> String {
     let people = &manifest.individuals;
     let width_units = people.iter().map(|e| e.layout[0]).fold(0.0, f64::max) + 1.0;
     let rows = people
@@ -199,13 +206,16 @@ pub fn write(manifest: &Manifest, t: &Trait) -> String {
             Status::Unknown => s.push_str(SLASH),
             Status::Expresses | Status::Clear => {}
         }
-        let _ = writeln!(
-            s,
-            "<text class=\"name\" y=\"{:.1}\">{}</text><text class=\"number\" y=\"{:.1}\">{number}</text></g>",
-            R + 15.0,
-            escape(&e.id),
-            R + 27.0
-        );
+        if labels {
+            let _ = write!(
+                s,
+                "<text class=\"name\" y=\"{:.1}\">{}</text><text class=\"number\" y=\"{:.1}\">{number}</text>",
+                R + 15.0,
+                escape(&e.id),
+                R + 27.0
+            );
+        }
+        s.push_str("</g>\n");
     }
     s.push_str("</g>\n</svg>\n");
     s

@@ -40,6 +40,10 @@ pub const BUNDLE: &str = include_str!("../../viewer/dist/viewer.js");
 /// The viewer's style sheet.
 const STYLE: &str = include_str!("../../viewer/src/viewer.css");
 
+/// Charts of more individuals than this get their labels from the page's
+/// script, for the people near the view (see [`svg::write_with`]).
+pub const LABELS_IN_SVG: usize = 2000;
+
 /// What `kindred view` wrote.
 #[derive(Debug)]
 pub struct Written {
@@ -180,6 +184,7 @@ pub fn write(out: &Path, spec: Option<&str>, file_meshes: bool) -> Result<Writte
         "traits": trait_list,
         "initial": initial,
         "fileMeshes": file_meshes,
+        "lazyLabels": manifest.individuals.len() > LABELS_IN_SVG,
     });
     let assets = out.join(VIEW_ASSETS);
     std::fs::create_dir_all(&assets).map_err(|e| Error::io("create", &assets, e))?;
@@ -199,7 +204,11 @@ pub fn write(out: &Path, spec: Option<&str>, file_meshes: bool) -> Result<Writte
         write_wrappers(out, manifest)?;
     }
     let page = out.join(VIEW_PAGE);
-    write_atomic(&page, html(manifest, &chart.svg(), &data).as_bytes())?;
+    let labels = manifest.individuals.len() <= LABELS_IN_SVG;
+    write_atomic(
+        &page,
+        html(manifest, &chart.svg_with(labels), &data).as_bytes(),
+    )?;
     Ok(Written {
         page,
         individuals: manifest.individuals.len(),

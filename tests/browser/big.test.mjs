@@ -1,7 +1,8 @@
 // A 10,000-individual output opens in the viewer in under 3 s: a real
 // `kindred run` of scripts/make_lineage.py's 10,000-person lineage, its
 // page served by `kindred view --serve`, timed from navigation to the
-// chart drawn and the page ready; then one individual's mesh is loaded.
+// chart drawn and the page ready (labels drawn near the view only); then
+// one individual's mesh is loaded.
 import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
 import path from 'node:path';
@@ -41,6 +42,15 @@ test(`a ${N}-individual output opens in under 3 s`, async () => {
     const count = await page.$$eval('#chart g.person', (gs) => gs.length);
     assert.equal(count, N);
     assert.ok(ms < 3000, `opened in ${ms} ms`);
+    // Labels come for the people in view, and follow the scroll.
+    const labelled = await page.$$eval('#chart text.name', (ts) => ts.length);
+    assert.ok(labelled > 0 && labelled < N, `labels near the view: ${labelled}`);
+    const last = await page.$eval('#chart g.person:last-child', (g) => g.dataset.id);
+    await page.$eval('#chart g.person:last-child', (g) => g.scrollIntoView());
+    await page.waitForFunction((who) => {
+      const t = document.querySelector(`#chart g.person[data-id="${who}"] text.name`);
+      return t && t.textContent === who;
+    }, last);
     // Only the clicked GLB is read.
     const glbs = [];
     page.on('request', (q) => { if (q.url().endsWith('.glb')) glbs.push(q.url()); });

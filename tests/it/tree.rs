@@ -125,10 +125,10 @@ fn tree_renders_portraits_and_a_contact_sheet() {
         png_size(&sheet),
         (2 * 16 + 2 * 164 + 132, 2 * 16 + 16 + 112 + 80)
     );
-    // case1's layout spans x 0..6.5 in four rows (generations 0..3).
+    // case1's layout (src/layout) spans x 0..5 in four rows (generations 0..3).
     assert_eq!(
         png_size(&portraits),
-        (2 * 16 + 1066 + 132, 2 * 16 + 16 + 3 * 112 + 80)
+        (2 * 16 + 5 * 164 + 132, 2 * 16 + 16 + 3 * 112 + 80)
     );
 }
 

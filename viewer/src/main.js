@@ -267,6 +267,43 @@ svg.addEventListener('click', (e) => {
   if (g) pick(g.dataset.id);
 });
 window.addEventListener('resize', () => views.forEach((v) => v.model && v.render()));
+
+// ------------------------------------------------------------ lazy labels
+// A crowd's chart comes without names and numbers (thousands of SVG texts
+// are slow to lay out): label the people near the visible part instead.
+if (data.lazyLabels) {
+  const chartBox = document.getElementById('chart');
+  const spots = people.map((p) => {
+    const g = symbols.get(p.id);
+    const m = /translate\(([-\d.]+),([-\d.]+)\)/.exec(g.getAttribute('transform'));
+    return { g, x: Number(m[1]), y: Number(m[2]), p, done: false };
+  });
+  const text = (cls, y, body) => {
+    const t = document.createElementNS('http://www.w3.org/2000/svg', 'text');
+    t.setAttribute('class', cls);
+    t.setAttribute('y', y);
+    t.textContent = body;
+    return t;
+  };
+  let queued = false;
+  const label = () => {
+    queued = false;
+    const margin = 200;
+    const x0 = chartBox.scrollLeft - margin;
+    const x1 = chartBox.scrollLeft + chartBox.clientWidth + margin;
+    const y0 = chartBox.scrollTop - margin;
+    const y1 = chartBox.scrollTop + chartBox.clientHeight + margin;
+    for (const s of spots) {
+      if (s.done || s.x < x0 || s.x > x1 || s.y < y0 || s.y > y1) continue;
+      s.g.append(text('name', '30', s.p.id), text('number', '42', s.p.number));
+      s.done = true;
+    }
+  };
+  chartBox.addEventListener('scroll', () => {
+    if (!queued) { queued = true; requestAnimationFrame(label); }
+  });
+  label();
+}
 window.kindredViewer = { pick, applyTrait, data };
 document.body.dataset.ready = 'true';
 say(`${people.length} individuals; click one to see it`);
