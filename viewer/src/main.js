@@ -299,6 +299,12 @@ if (data.lazyLabels) {
       s.done = true;
     }
   };
+  // Open on the founders: the top row's middle.
+  const top = spots.filter((s) => s.p.generation === 0);
+  if (top.length) {
+    const mid = top.reduce((a, s) => a + s.x, 0) / top.length;
+    chartBox.scrollLeft = Math.max(0, mid - chartBox.clientWidth / 2);
+  }
   chartBox.addEventListener('scroll', () => {
     if (!queued) { queued = true; requestAnimationFrame(label); }
   });
