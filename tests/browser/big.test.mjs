@@ -7,23 +7,30 @@ import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
 import path from 'node:path';
 import { spawnSync } from 'node:child_process';
+import { rmSync } from 'node:fs';
 import { ROOT, kindred, scratch, launch, serve, canvasStats } from './helpers.mjs';
 
 const N = 10000;
 let browser;
 let out;
+let dir;
 
 before(async () => {
   const toml = path.join(ROOT, 'examples/.bench/n10000.toml');
   const r = spawnSync('python3', ['scripts/make_lineage.py', String(N), toml], { cwd: ROOT, encoding: 'utf8' });
   assert.equal(r.status, 0, r.stderr);
-  out = path.join(scratch('n10000'), 'out');
+  dir = scratch('n10000');
+  out = path.join(dir, 'out');
   kindred('run', toml, '--quiet', '--out', out);
   kindred('view', out);
   browser = await launch();
 });
 
-after(async () => { if (browser) await browser.close(); });
+after(async () => {
+  if (browser) await browser.close();
+  // 6 GB of GLBs: do not leave them behind.
+  if (dir) rmSync(dir, { recursive: true, force: true });
+});
 
 test(`a ${N}-individual output opens in under 3 s`, async () => {
   const server = await serve(out);

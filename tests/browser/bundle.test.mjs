@@ -3,18 +3,21 @@
 import { test } from 'node:test';
 import assert from 'node:assert/strict';
 import { spawnSync } from 'node:child_process';
-import { readFileSync } from 'node:fs';
+import { readFileSync, rmSync } from 'node:fs';
 import path from 'node:path';
 import { ROOT, scratch } from './helpers.mjs';
 
 test('viewer/dist/viewer.js is the build of viewer/src', () => {
   const viewer = path.join(ROOT, 'viewer');
-  const built = path.join(scratch('bundle'), 'viewer.js');
+  const dir = scratch('bundle');
+  const built = path.join(dir, 'viewer.js');
   const r = spawnSync('npm', ['run', '--silent', 'build', '--', `--outfile=${built}`], {
     cwd: viewer, encoding: 'utf8',
   });
   assert.equal(r.status, 0, r.stderr);
   const committed = readFileSync(path.join(viewer, 'dist/viewer.js'));
-  assert.ok(readFileSync(built).equals(committed),
+  const same = readFileSync(built).equals(committed);
+  rmSync(dir, { recursive: true, force: true });
+  assert.ok(same,
     'viewer/dist/viewer.js is stale: run `npm run build` in viewer/ and commit it');
 });

@@ -5,17 +5,19 @@
 import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
 import path from 'node:path';
-import { readFileSync } from 'node:fs';
+import { readFileSync, rmSync } from 'node:fs';
 import { pathToFileURL } from 'node:url';
 import { ROOT, kindred, scratch, launch, openPage, serve, canvasStats, difference } from './helpers.mjs';
 
 let browser;
 let out;
+let dir;
 let manifest;
 let table;
 
 before(async () => {
-  out = path.join(scratch('case2'), 'case2');
+  dir = scratch('case2');
+  out = path.join(dir, 'case2');
   kindred('run', 'examples/case2.toml', '--quiet', '--out', out);
   kindred('view', out, '--trait', 'chin_width', '--file-meshes');
   manifest = JSON.parse(readFileSync(path.join(out, 'manifest.json'), 'utf8'));
@@ -25,7 +27,10 @@ before(async () => {
   browser = await launch();
 });
 
-after(async () => { if (browser) await browser.close(); });
+after(async () => {
+  if (browser) await browser.close();
+  if (dir) rmSync(dir, { recursive: true, force: true });
+});
 
 async function showAndWait(page, id, view = 'view-a') {
   await page.click(`#chart g.person[data-id="${id}"]`);
