@@ -184,7 +184,8 @@ def redraw_connectors(m):
         pos[iid] = (loc[0], loc[2])
     inds = [i for i in m["individuals"] if i["id"] in objs]
     geo = kt.tree_geometry(inds, m.get("couples", []), boxes, scene.get("kindred_spacing", 1.0),
-                           scene.get("kindred_row_spacing", 1.0), pos=pos)
+                           scene.get("kindred_row_spacing", 1.0), pos=pos,
+                           connectors=m.get("connectors"))
     line = bpy.data.materials.get("kindred connector") or kt.flat_material(
         bpy, "kindred connector", (0.08, 0.08, 0.1, 1.0))
     text = bpy.data.materials.get("kindred label") or kt.flat_material(

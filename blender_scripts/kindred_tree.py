@@ -164,6 +164,8 @@ def expressed_only(m):
         if c["father"] in ids and c["mother"] in ids:
             couples.append(dict(c, children=[x for x in c.get("children", []) if x in ids]))
     m = dict(m, individuals=kept, couples=couples)
+    # The rows were closed up: the shared connectors no longer fit them.
+    m.pop("connectors", None)
     return m
 
 
@@ -359,13 +361,17 @@ def poly_curve(bpy, name, points, coll, mat, thickness):
 # Tree geometry (pure: no bpy)
 
 
-def tree_geometry(inds, couples, boxes, spacing, row_spacing, pos=None):
+def tree_geometry(inds, couples, boxes, spacing, row_spacing, pos=None, connectors=None):
     """Where everything of the tree goes, in Blender world units (Z up, the
     tree in the y = 0 plane), from the layout and the meshes' local bounding
     boxes `boxes` {id: (lo xyz, hi xyz)}.
 
     `pos` {id: (x, z)} overrides an individual's place (the add-on passes the
     objects' current places, so connectors follow what the artist moved).
+    `connectors` is the manifest's shared connector geometry (kindred's
+    src/layout): its bar heights are used, with x following the people's
+    places; without it (an older or hand-written manifest) every couple's bar
+    sits in the middle of its gap.
     Returns a dict: pos {id: (x, z)}; marriages [(father, mother, [a, b])];
     descents [(father, mother, child, points)]; labels [(id, text, (x, y, z))];
     thickness (connector bevel), label_size, widest, tallest."""
@@ -386,6 +392,24 @@ def tree_geometry(inds, couples, boxes, spacing, row_spacing, pos=None):
         return (px + lo[0], pz + lo[2], px + hi[0], pz + hi[2])  # xmin, zmin, xmax, zmax
 
     front = 0.0  # connectors in the y = 0 plane
+    if connectors:
+        marriages, descents = shared_geometry(connectors, couples, place, box, boxes, spacing,
+                                              row_spacing, widest, tallest, front)
+    else:
+        marriages, descents = own_geometry(couples, place, box, widest, tallest, front)
+    size = max(0.05, 0.07 * tallest)
+    labels = []
+    for ind in inds:
+        iid = ind["id"]
+        labels.append((iid, "%s\n%s" % (iid, ind["sex"]), (place[iid][0], front, box(iid)[1] - 0.4 * size)))
+    return {"pos": place, "marriages": marriages, "descents": descents, "labels": labels,
+            "thickness": max(0.01, 0.012 * tallest), "label_size": size,
+            "widest": widest, "tallest": tallest}
+
+
+def own_geometry(couples, place, box, widest, tallest, front):
+    """Connectors of a manifest without "connectors": every couple's bar in
+    the middle of its gap (bars of two families may merge)."""
     marriages, descents = [], []
     for c in couples:
         f, mo = c["father"], c["mother"]
@@ -425,14 +449,58 @@ def tree_geometry(inds, couples, boxes, spacing, row_spacing, pos=None):
             if len(clean) == 1:
                 clean.append((cx, front, top - 1e-3))
             descents.append((f, mo, ch, clean))
-    size = max(0.05, 0.07 * tallest)
-    labels = []
-    for ind in inds:
-        iid = ind["id"]
-        labels.append((iid, "%s\n%s" % (iid, ind["sex"]), (place[iid][0], front, box(iid)[1] - 0.4 * size)))
-    return {"pos": place, "marriages": marriages, "descents": descents, "labels": labels,
-            "thickness": max(0.01, 0.012 * tallest), "label_size": size,
-            "widest": widest, "tallest": tallest}
+    return marriages, descents
+
+
+def shared_geometry(connectors, couples, place, box, boxes, spacing, row_spacing, widest, tallest, front):
+    """The manifest's "connectors" (layout units): one marriage line per
+    couple between the spouses' boxes, and per child its descent line, its
+    stretch of the sibship bar at the bar's own height, and its drop to the
+    child's top. Heights come from the connectors (layout y maps to height
+    like a person's row, centred on the people's mid-height); x follows the
+    people's places, so connectors follow what the artist moved."""
+    centres = [lo[2] + 0.55 * (hi[2] - lo[2]) for lo, hi in boxes.values()]
+    zc = sum(centres) / len(centres)
+
+    def Z(v):
+        return -v * row_spacing + zc
+
+    segs = {}
+    for seg in connectors:
+        segs.setdefault((seg["father"], seg["mother"]), []).append(seg)
+    marriages, descents = [], []
+    for c in couples:
+        f, mo = c["father"], c["mother"]
+        if f not in place or mo not in place:
+            continue
+        own = segs.get((f, mo), [])
+        mar = next((seg for seg in own if seg["kind"] == "marriage"), None)
+        if mar is None:
+            raise KindredError("manifest connectors: no marriage line for %s+%s" % (f, mo))
+        left, right = (f, mo) if place[f][0] <= place[mo][0] else (mo, f)
+        xl = box(left)[2] + 0.02 * widest
+        xr = box(right)[0] - 0.02 * widest
+        if xr <= xl:  # overlapping people: join their centres
+            xl, xr = place[left][0], place[right][0]
+        a, b = (xl, front, Z(mar["from"][1])), (xr, front, Z(mar["to"][1]))
+        marriages.append((f, mo, [a, b]))
+        mid = ((a[0] + b[0]) / 2, front, (a[2] + b[2]) / 2)
+        for seg in own:
+            if seg["kind"] != "drop" or seg.get("child") not in place:
+                continue
+            ch = seg["child"]
+            bar = Z(seg["from"][1])
+            top = box(ch)[3] + 0.06 * tallest
+            cx = place[ch][0]
+            pts = [mid, (mid[0], front, bar), (cx, front, bar), (cx, front, top)]
+            clean = [pts[0]]
+            for p in pts[1:]:
+                if max(abs(p[k] - clean[-1][k]) for k in range(3)) > 1e-6:
+                    clean.append(p)
+            if len(clean) == 1:
+                clean.append((cx, front, top - 1e-3))
+            descents.append((f, mo, ch, clean))
+    return marriages, descents
 
 
 def tree_spacing(boxes, spacing=None, row_spacing=None):
@@ -595,7 +663,8 @@ class TreeBuilder:
         scene["kindred_manifest"] = self.manifest_path
         scene["kindred_lineage"] = str(self.m.get("lineage", ""))
         scene["kindred_seed"] = str(self.m.get("seed", ""))
-        geo = tree_geometry(self.inds, self.m.get("couples", []), self.boxes, spacing, row_spacing)
+        geo = tree_geometry(self.inds, self.m.get("couples", []), self.boxes, spacing, row_spacing,
+                            connectors=self.m.get("connectors"))
         for iid, (obj, _) in self.people.items():
             x, z = geo["pos"][iid]
             obj.location = (x, 0.0, z)

@@ -16,12 +16,12 @@ use rayon::prelude::*;
 use serde_json::{Value, json};
 
 use crate::claim::Claim;
-use crate::describe::{express, genotype_json, phenotype_json};
+use crate::describe::{express, genotype_json, hidden_json, origin_json, phenotype_json};
 use crate::error::{Error, Problem, Result};
 use crate::fingerprint::{self, IndividualInputs, STATE};
 use crate::genetics::expression::Phenotype;
 use crate::genetics::family::Family;
-use crate::layout::layout;
+use crate::layout::{Layout, connectors_json, lay_out};
 use crate::lineage::Lineage;
 use crate::manifest::{self, Individual, MANIFEST, ManifestWriter, mesh_path};
 use crate::mesh::colours::material_colours;
@@ -103,7 +103,7 @@ pub fn build_claimed(
     }
     let started = Instant::now();
     let family = lineage.breed();
-    let positions = layout(&lineage.pedigree);
+    let drawing = lay_out(&lineage.pedigree);
     let staging = Staging::begin(claim)?;
     let previous = fingerprint::previous(claim.target());
 
@@ -158,9 +158,13 @@ pub fn build_claimed(
     }
 
     let ids = jobs.iter().map(|j| (j.person, j.id));
-    write_manifest(lineage, &family, ids, &positions, &staging, &|p, id| {
+    write_manifest(lineage, &family, ids, &drawing, &staging, &|p, id| {
         lineage.is_expressed(p).then(|| mesh_path(id))
     })?;
+    staging.write(
+        crate::output::ZONES,
+        &crate::viewer::zones_json(lineage, model),
+    )?;
     let state = fingerprint::state(
         jobs.iter()
             .filter(|j| lineage.is_expressed(j.person))
@@ -313,7 +317,7 @@ pub(crate) fn write_manifest<'a>(
     lineage: &Lineage,
     family: &Family,
     individuals: impl Iterator<Item = (usize, &'a str)>,
-    layout: &[[f64; 2]],
+    drawing: &Layout,
     staging: &Staging,
     mesh: &dyn Fn(usize, &str) -> Option<String>,
 ) -> Result<()> {
@@ -322,6 +326,8 @@ pub(crate) fn write_manifest<'a>(
     let mut writer = ManifestWriter::create(&path, &lineage.name, lineage.seed)?;
     for (p, id) in individuals {
         let (father, mother) = manifest::parents(pedigree, p);
+        let genotype = &family.genotypes[p];
+        let phenotype = express(lineage, genotype);
         writer.individual(&Individual {
             id: id.to_string(),
             sex: family.sexes[p].as_str().to_string(),
@@ -331,10 +337,15 @@ pub(crate) fn write_manifest<'a>(
             mother: mother.map(str::to_string),
             population: lineage.population_of(p).map(str::to_string),
             mesh: mesh(p, id),
-            layout: layout[p],
-            genotype: genotype_json(lineage, &family.genotypes[p]),
-            phenotype: phenotype_json(lineage, &express(lineage, &family.genotypes[p])),
+            layout: drawing.positions[p],
+            genotype: genotype_json(lineage, genotype),
+            phenotype: phenotype_json(lineage, &phenotype),
+            hidden: hidden_json(lineage, genotype, &phenotype),
+            origin: origin_json(lineage, genotype, pedigree.is_founder(p)),
         })?;
     }
-    writer.finish(&manifest::couples(pedigree))
+    writer.finish(
+        &manifest::couples(pedigree),
+        &connectors_json(pedigree, &drawing.connectors),
+    )
 }

@@ -31,6 +31,7 @@ use crate::error::{Error, Result};
 use crate::fingerprint::STATE;
 use crate::lineage::Lineage;
 use crate::manifest::MANIFEST;
+use crate::output::{VIEW_ASSETS, VIEW_PAGE, ZONES};
 use crate::paths::absolute;
 
 /// The marker file that makes a folder kindred's output.
@@ -387,8 +388,8 @@ fn foreign_file(target: &Path, names: &[String]) -> Result<Option<String>> {
         let path = target.join(name);
         let meta = fs::symlink_metadata(&path).map_err(|e| Error::io("read", &path, e))?;
         let ours = match name.as_str() {
-            MARKER | MANIFEST | STATE | crate::shard::RECORD => meta.is_file(),
-            "individuals" | "pack" => meta.is_dir(),
+            MARKER | MANIFEST | STATE | ZONES | VIEW_PAGE | crate::shard::RECORD => meta.is_file(),
+            "individuals" | "pack" | VIEW_ASSETS => meta.is_dir(),
             _ => false,
         };
         if !ours {

@@ -19,6 +19,7 @@
 
 pub mod blender;
 pub mod build;
+pub mod chart;
 pub mod claim;
 pub mod commands;
 pub mod config;
@@ -38,6 +39,7 @@ pub mod populate;
 pub mod report;
 pub mod seed;
 pub mod shard;
+pub mod viewer;
 pub mod watch;
 
 pub use error::{Error, Result};

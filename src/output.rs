@@ -25,6 +25,14 @@ use std::path::{Path, PathBuf};
 use crate::claim::{Claim, MARKER, marker, sibling};
 use crate::error::{Error, Result};
 
+/// Each shape gene's zone on the mesh (`{gene: [[vertex, weight], ...]}`),
+/// for the web viewer's highlight.
+pub const ZONES: &str = "zones.json";
+/// The web viewer's page, written by `kindred view`.
+pub const VIEW_PAGE: &str = "index.html";
+/// The web viewer's assets folder, written by `kindred view`.
+pub const VIEW_ASSETS: &str = "viewer";
+
 /// A staging folder that becomes the claimed target on [`Staging::commit`].
 pub struct Staging {
     dir: PathBuf,

@@ -8,11 +8,15 @@ mod cross;
 mod init;
 mod inspect;
 mod report;
+mod pedigree;
 mod run;
+mod view;
 
 pub use check::check;
 pub use cross::{CrossOptions, MAX_COUNT, cross};
 pub use init::{DEFAULT_FILE, InitOptions, init};
 pub use inspect::inspect;
+pub use pedigree::pedigree;
 pub use report::{SUMMARY_JSON, SUMMARY_SVG, report};
 pub use run::{default_out, run, run_lineage};
+pub use view::{ViewOptions, view};

@@ -14,7 +14,7 @@ use crate::build::{
 use crate::claim::Claim;
 use crate::error::{Error, Result};
 use crate::fingerprint::{self, STATE};
-use crate::layout::layout;
+use crate::layout::lay_out;
 use crate::lineage::Lineage;
 use crate::mesh::model::Model;
 use crate::output::Staging;
@@ -40,7 +40,7 @@ pub fn build_claimed(
         .build()
         .map_err(|e| Error::System(format!("cannot start {threads} worker threads: {e}")))?;
     let family = lineage.breed();
-    let positions = layout(&lineage.pedigree);
+    let drawing = lay_out(&lineage.pedigree);
     let staging = Staging::begin(claim)?;
     let folder = staging.dir().join("pack");
     std::fs::create_dir(&folder).map_err(|e| Error::io("create", &folder, e))?;
@@ -91,7 +91,7 @@ pub fn build_claimed(
     }
     let ids = (0..count).map(|p| (p, lineage.pedigree.persons[p].id.as_str()));
     let mesh = |p: usize, _: &str| Some(part_path(p / super::PART_SIZE));
-    write_manifest(lineage, &family, ids, &positions, &staging, &mesh)?;
+    write_manifest(lineage, &family, ids, &drawing, &staging, &mesh)?;
     staging.write(STATE, &fingerprint::state(std::iter::empty()))?;
     let mut written = count;
     if let Some(s) = options.shard {

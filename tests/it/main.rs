@@ -11,6 +11,7 @@ mod kill;
 mod mesh;
 mod ownership;
 mod pack;
+mod pedigree;
 mod perf;
 mod population;
 mod population_lineage;

@@ -9,7 +9,15 @@
 //! checks them one by one) and the README documents them for users.
 //!
 //! The writer streams one individual at a time, so writing a manifest takes
-//! memory for one entry, not for every individual.
+//! memory for one entry, not for every individual. The reader ([`read()`],
+//! `read.rs`) is lenient where older or hand-written manifests differ
+//! (fields kindred added later default; unknown fields are ignored, so newer
+//! manifests stay readable) and checks what its readers rely on: unique ids,
+//! finite layout, couples naming individuals.
+
+mod read;
+
+pub use read::{Entry, Manifest, Segment, parse, path_in, read};
 
 use std::fs::File;
 use std::io::{BufWriter, Write};
@@ -27,24 +35,6 @@ pub const MANIFEST: &str = "manifest.json";
 pub const FORMAT: &str = "kindred.manifest";
 /// The manifest version this kindred writes and reads.
 pub const VERSION: u32 = 1;
-
-/// A whole manifest, as read back.
-#[derive(Clone, Debug, Deserialize)]
-#[serde(deny_unknown_fields)]
-pub struct Manifest {
-    /// Always [`FORMAT`].
-    pub format: String,
-    /// [`VERSION`].
-    pub version: u32,
-    /// The lineage's name.
-    pub lineage: String,
-    /// The lineage's seed.
-    pub seed: u64,
-    /// Everyone, in breeding order (founders first).
-    pub individuals: Vec<Individual>,
-    /// Every couple and its children.
-    pub couples: Vec<CoupleEntry>,
-}
 
 /// One individual's entry.
 #[derive(Clone, Debug, Serialize, Deserialize)]
@@ -75,6 +65,11 @@ pub struct Individual {
     pub genotype: Map<String, Value>,
     /// What shows ([`crate::describe::phenotype_json`]).
     pub phenotype: Map<String, Value>,
+    /// Gene → alleles carried but not shown ([`crate::describe::hidden_json`]).
+    pub hidden: Map<String, Value>,
+    /// Gene → which parental homolog each allele came from, `"PM"`
+    /// ([`crate::describe::origin_json`]); empty for a founder.
+    pub origin: Map<String, Value>,
 }
 
 /// One couple's entry.
@@ -86,6 +81,7 @@ pub struct CoupleEntry {
     /// The mother's id.
     pub mother: String,
     /// Their children's ids, in declaration order.
+    #[serde(default)]
     pub children: Vec<String>,
 }
 
@@ -154,11 +150,14 @@ impl<'a> ManifestWriter<'a> {
         self.raw(format!("{separator}\n    {json}").as_bytes())
     }
 
-    /// Writes the couples and closes the file.
-    pub fn finish(mut self, couples: &[CoupleEntry]) -> Result<()> {
+    /// Writes the couples and the connectors and closes the file.
+    pub fn finish(mut self, couples: &[CoupleEntry], connectors: &Value) -> Result<()> {
         let couples = serde_json::to_string(couples)
             .map_err(|e| Error::System(format!("cannot encode the couples: {e}")))?;
-        self.raw(format!("\n  ],\n  \"couples\": {couples}\n}}\n").as_bytes())?;
+        self.raw(
+            format!("\n  ],\n  \"couples\": {couples},\n  \"connectors\": {connectors}\n}}\n")
+                .as_bytes(),
+        )?;
         let path = self.path;
         self.out.flush().map_err(|e| Error::io("write", path, e))
     }
@@ -169,27 +168,4 @@ impl<'a> ManifestWriter<'a> {
             .write_all(bytes)
             .map_err(|e| Error::io("write", path, e))
     }
-}
-
-/// Reads and checks an output folder's manifest.
-pub fn read(output: &Path) -> Result<Manifest> {
-    let path = output.join(MANIFEST);
-    let text = std::fs::read_to_string(&path).map_err(|e| Error::io("read", &path, e))?;
-    let manifest: Manifest = serde_json::from_str(&text).map_err(|e| {
-        Error::Usage(format!(
-            "{}:{}:{}: not a kindred manifest: {e}",
-            path.display(),
-            e.line(),
-            e.column()
-        ))
-    })?;
-    if manifest.format != FORMAT || manifest.version != VERSION {
-        return Err(Error::Usage(format!(
-            "{}: format {:?} version {} is not {FORMAT:?} version {VERSION}; rebuild it with this kindred",
-            path.display(),
-            manifest.format,
-            manifest.version
-        )));
-    }
-    Ok(manifest)
 }
