@@ -27,7 +27,7 @@ use crate::manifest::{self, Individual, MANIFEST, ManifestWriter, mesh_path};
 use crate::mesh::colours::material_colours;
 use crate::mesh::glb::{self, GlbContent};
 use crate::mesh::model::Model;
-use crate::output::Staging;
+use crate::output::{Staging, ZONES};
 use crate::shard::{self, Shard};
 
 /// How to build.
@@ -161,10 +161,7 @@ pub fn build_claimed(
     write_manifest(lineage, &family, ids, &drawing, &staging, &|p, id| {
         lineage.is_expressed(p).then(|| mesh_path(id))
     })?;
-    staging.write(
-        crate::output::ZONES,
-        &crate::viewer::zones_json(lineage, model),
-    )?;
+    staging.write(ZONES, &crate::viewer::zones_json(lineage, model))?;
     let state = fingerprint::state(
         jobs.iter()
             .filter(|j| lineage.is_expressed(j.person))

@@ -5,8 +5,8 @@
 //! A shard's *units* are individuals (`individuals/<id>.glb`) or, for a
 //! crowd pack, pack parts (`pack/part-NNNNN.glb`); unit `u` belongs to shard
 //! `u mod N`. Genotypes are cheap, so every shard breeds the whole pedigree
-//! and writes the whole manifest and fingerprint state (identical in every
-//! shard), plus [`RECORD`], which lists the files it wrote. A shard folder
+//! and writes the whole manifest, fingerprint state and zones (identical in
+//! every shard), plus [`RECORD`], which lists the files it wrote. A shard folder
 //! is swapped in whole like any output ([`crate::output`]), so a shard killed
 //! mid-way leaves no record (or the previous one): it is simply re-run. A
 //! merge checks that it has shards 0..N of one run, each complete, before it
@@ -21,10 +21,14 @@ use crate::claim::Claim;
 use crate::error::{Error, Result};
 use crate::fingerprint::STATE;
 use crate::manifest::MANIFEST;
-use crate::output::Staging;
+use crate::output::{Staging, ZONES};
 
 /// The record a shard writes last: which shard of which run, and its files.
 pub const RECORD: &str = ".kindred-shard.json";
+
+/// The files every shard of one run writes whole and identically; the merge
+/// checks they agree and keeps one copy.
+const SHARED: [&str; 3] = [MANIFEST, STATE, ZONES];
 /// The record's `format` field.
 const FORMAT: &str = "kindred.shard";
 
@@ -225,7 +229,7 @@ pub fn merge(dirs: &[PathBuf], out: &Path) -> Result<MergeReport> {
     // The shared files are the same in every shard of one run (compared in
     // chunks: a million individuals' manifest is 2 GB).
     for dir in &dirs[1..] {
-        for name in [MANIFEST, STATE] {
+        for name in SHARED {
             if !same_file(&dirs[0].join(name), &dir.join(name))? {
                 return Err(Error::Usage(format!(
                     "{} and {} hold different {name}: they are shards of different runs (inputs changed between them); re-run every shard",
@@ -255,7 +259,7 @@ pub fn merge(dirs: &[PathBuf], out: &Path) -> Result<MergeReport> {
             files += 1;
         }
     }
-    for name in [MANIFEST, STATE] {
+    for name in SHARED {
         link_or_copy(&dirs[0].join(name), &staging.dir().join(name))?;
     }
     staging.commit()?;

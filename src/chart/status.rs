@@ -14,8 +14,8 @@ use std::collections::BTreeSet;
 
 use serde::Serialize;
 
-use crate::manifest::{Entry, Manifest};
 use crate::error::{Error, Result};
+use crate::manifest::{Entry, Manifest};
 
 /// Where one individual stands with the chart's allele.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize)]

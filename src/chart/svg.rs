@@ -10,8 +10,8 @@
 
 use std::fmt::Write as _;
 
-use crate::manifest::Manifest;
 use super::status::{Status, Trait, status};
+use crate::manifest::Manifest;
 
 /// Pixels per layout unit along a row.
 const UNIT: f64 = 64.0;

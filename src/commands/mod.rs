@@ -7,8 +7,8 @@ mod check;
 mod cross;
 mod init;
 mod inspect;
-mod report;
 mod pedigree;
+mod report;
 mod run;
 mod view;
 

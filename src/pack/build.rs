@@ -17,7 +17,7 @@ use crate::fingerprint::{self, STATE};
 use crate::layout::lay_out;
 use crate::lineage::Lineage;
 use crate::mesh::model::Model;
-use crate::output::Staging;
+use crate::output::{Staging, ZONES};
 
 /// Individuals formatted per parallel task: enough to amortise the task,
 /// few enough to keep both cores busy.
@@ -92,6 +92,7 @@ pub fn build_claimed(
     let ids = (0..count).map(|p| (p, lineage.pedigree.persons[p].id.as_str()));
     let mesh = |p: usize, _: &str| Some(part_path(p / super::PART_SIZE));
     write_manifest(lineage, &family, ids, &drawing, &staging, &mesh)?;
+    staging.write(ZONES, &crate::viewer::zones_json(lineage, model))?;
     staging.write(STATE, &fingerprint::state(std::iter::empty()))?;
     let mut written = count;
     if let Some(s) = options.shard {

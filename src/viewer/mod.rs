@@ -26,11 +26,11 @@ use std::path::Path;
 use serde_json::{Value, json};
 
 use crate::chart::Chart;
-use crate::manifest::Manifest;
 use crate::chart::status::{Trait, status};
 use crate::chart::svg;
 use crate::error::{Error, Result};
 use crate::lineage::Lineage;
+use crate::manifest::Manifest;
 use crate::mesh::model::Model;
 use crate::output::{VIEW_ASSETS, VIEW_PAGE, ZONES, write_atomic};
 
