@@ -560,11 +560,13 @@ def export(bpy, ns):
             entries.append({"name": name, "mesh": fn + ".glb", "sex": sex})
             print("%s: wrote %s (%d glTF vertices in %d primitive(s)%s)"
                   % (PROG, final, sum(n for n, _ in sig), len(sig), ", normals" if normals else ""))
+        # founders.json lands while the temporary folder still exists: a
+        # watcher holding changes until the export ends then sees the export
+        # end with it, not once when the folder goes and again at this file.
+        path = write_founders_json(out_dir, entries)
+        print("%s: wrote %s" % (PROG, path))
     finally:
         shutil.rmtree(tmpdir, ignore_errors=True)
-
-    path = write_founders_json(out_dir, entries)
-    print("%s: wrote %s" % (PROG, path))
     print(toml_snippet(entries))
     if _warnings:
         sys.stderr.write("%s: %d warning(s)\n" % (PROG, len(_warnings)))

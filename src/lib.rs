@@ -14,10 +14,12 @@
 //! - [`describe`]: how genotypes and phenotypes are named in outputs;
 //! - [`pack`]: crowd packs (one shared mesh, morph weights per individual);
 //! - [`shard`]: sharded runs and their merge;
-//! - [`commands`]: the subcommands over validated options;
-//! - [`watch`]: the drop-folder daemon.
+//! - [`manifest`], [`chart`], [`viewer`], [`report`]: the manifest format
+//!   and what is drawn from an output folder;
+//! - [`commands`]: the frontends, one entry point per subcommand, among
+//!   them the drop-folder daemon ([`commands::watch`](mod@commands::watch)) and the Blender tree
+//!   ([`commands::tree`](mod@commands::tree)).
 
-pub mod blender;
 pub mod build;
 pub mod chart;
 pub mod claim;
@@ -40,6 +42,5 @@ pub mod report;
 pub mod seed;
 pub mod shard;
 pub mod viewer;
-pub mod watch;
 
 pub use error::{Error, Result};

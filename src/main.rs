@@ -279,7 +279,7 @@ fn run_cli() -> ExitCode {
             (pack, shard),
             &confinement.load_options(),
         ),
-        Command::Merge { shards, out, quiet } => kindred::shard::merge(&shards, &out).map(|r| {
+        Command::Merge { shards, out, quiet } => commands::merge(&shards, &out).map(|r| {
             if !quiet {
                 eprintln!(
                     "{}: {} shards, {} files merged into {}",
@@ -299,15 +299,15 @@ fn run_cli() -> ExitCode {
             couple,
             tile,
             blender,
-        } => kindred::blender::tree_with_portraits(
-            &kindred::blender::TreeOptions {
+        } => commands::tree_with_portraits(
+            &commands::TreeOptions {
                 output,
                 blend,
                 render,
                 blender,
                 scratch: None,
             },
-            &kindred::blender::PortraitOptions {
+            &commands::PortraitOptions {
                 portraits,
                 contact_sheet,
                 couple,
@@ -365,7 +365,7 @@ fn run_cli() -> ExitCode {
             debounce,
             settle,
             jobs,
-        } => watch(kindred::watch::WatchOptions {
+        } => watch(commands::WatchOptions {
             drop_dir,
             out,
             poll: poll.map(std::time::Duration::from_millis),
@@ -459,7 +459,7 @@ fn run(
 
 /// Runs the daemon until SIGINT or SIGTERM. The first signal lets the build
 /// in progress finish and exits 0; a second one exits at once (code 1).
-fn watch(options: kindred::watch::WatchOptions) -> kindred::Result<()> {
+fn watch(options: commands::WatchOptions) -> kindred::Result<()> {
     use std::sync::Arc;
     use std::sync::atomic::AtomicBool;
     let shutdown = Arc::new(AtomicBool::new(false));
@@ -471,7 +471,7 @@ fn watch(options: kindred::watch::WatchOptions) -> kindred::Result<()> {
             return Err(Error::System(format!("cannot handle signal {signal}: {e}")));
         }
     }
-    kindred::watch::watch(&options, &shutdown)
+    commands::watch(&options, &shutdown)
 }
 
 /// Prints an error and its chain of causes to stderr.

@@ -10,8 +10,11 @@ mod inspect;
 mod pedigree;
 mod report;
 mod run;
+pub mod tree;
 mod view;
+pub mod watch;
 
+pub use crate::shard::merge;
 pub use check::check;
 pub use cross::{CrossOptions, MAX_COUNT, cross};
 pub use init::{DEFAULT_FILE, InitOptions, init};
@@ -19,4 +22,6 @@ pub use inspect::inspect;
 pub use pedigree::pedigree;
 pub use report::{SUMMARY_JSON, SUMMARY_SVG, report};
 pub use run::{default_out, run, run_lineage};
+pub use tree::{PortraitOptions, TreeOptions, tree, tree_with_portraits};
 pub use view::{ViewOptions, view};
+pub use watch::{WatchOptions, watch};

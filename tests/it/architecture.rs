@@ -58,7 +58,6 @@ fn the_genetics_core_does_no_io_and_reaches_no_layer_above() {
             "crate::build",
             "crate::output",
             "crate::commands",
-            "crate::watch",
         ],
         5,
     );
@@ -75,12 +74,7 @@ fn the_genetics_core_does_no_io_and_reaches_no_layer_above() {
 fn the_mesh_layer_reads_no_config_and_no_frontend() {
     let found = forbidden_uses(
         "mesh",
-        &[
-            "crate::config",
-            "crate::build",
-            "crate::commands",
-            "crate::watch",
-        ],
+        &["crate::config", "crate::build", "crate::commands"],
         8,
     );
     assert!(

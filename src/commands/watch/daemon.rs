@@ -398,14 +398,14 @@ impl<'a> Daemon<'a> {
 
     /// Runs the tree step; true when it saved the `.blend`.
     fn tree(&self, name: &str) -> bool {
-        let options = crate::blender::TreeOptions {
+        let options = crate::commands::tree::TreeOptions {
             output: self.out.join(name),
             blend: Some(self.out.join(format!("{name}.blend"))),
             render: None,
             blender: None,
             scratch: Some(self.out.clone()),
         };
-        match crate::blender::tree(&options) {
+        match crate::commands::tree::tree(&options) {
             Ok(blend) => {
                 log(&format!("{name}: tree saved in {}", blend.display()));
                 true

@@ -19,10 +19,10 @@ use std::process::Command;
 use crate::error::{Error, Result};
 
 /// The tree script, as shipped in `blender_scripts/`.
-pub const TREE_SCRIPT: &str = include_str!("../blender_scripts/kindred_tree.py");
+pub const TREE_SCRIPT: &str = include_str!("../../blender_scripts/kindred_tree.py");
 
 /// The bpy-free helper module the tree script imports, written beside it.
-pub const COMMON_SCRIPT: &str = include_str!("../blender_scripts/kindred_common.py");
+pub const COMMON_SCRIPT: &str = include_str!("../../blender_scripts/kindred_common.py");
 
 /// Environment variable naming the Blender executable.
 pub const BLENDER_ENV: &str = "KINDRED_BLENDER";

@@ -5,8 +5,8 @@
 //! `blender_scripts/export_founders.py` (and the add-on, which shares its
 //! logic) writes each GLB into a temporary folder `.kindred-export-*`
 //! inside the folder it exports to, moves it into place when it is
-//! complete, removes the temporary folder after the last one and then
-//! writes `founders.json` (through a temporary file and a rename). So an
+//! complete, writes `founders.json` after the last one (through a
+//! temporary file and a rename) and then removes the temporary folder. So an
 //! export is in progress while such a folder exists and something in it
 //! changed within the settle window. Held changes are released when no
 //! export is in progress, when `founders.json` lands (the exporter's last
