@@ -34,6 +34,18 @@ pub(super) fn trusted(stamp: &Stamp, at: SystemTime) -> bool {
     stamp.is_none_or(|(_, mtime, _)| mtime + RACY < at)
 }
 
+/// How long until a stamp taken at `at` can be trusted, if the file was
+/// modified within [`RACY`] before `at`: a build waits that long rather
+/// than build from a file that may still be changing and then build again
+/// at its next event. A modification time in the future (a clock skew, an
+/// unpacked archive) is never waited for.
+pub(super) fn racy_for(stamp: &Stamp, at: SystemTime) -> Option<Duration> {
+    let (_, mtime, _) = stamp.as_ref()?;
+    let age = at.duration_since(*mtime).ok()?;
+    RACY.checked_sub(age)
+        .map(|left| left + Duration::from_millis(1))
+}
+
 /// Meshes read by earlier builds, by absolute path, with their stamps.
 #[derive(Default)]
 pub(super) struct MeshCache {
@@ -77,6 +89,25 @@ impl MeshCache {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn a_fresh_stamp_is_waited_for_and_a_future_one_is_not() {
+        let at = SystemTime::now();
+        let fresh: Stamp = Some((1, at - Duration::from_millis(10), 7));
+        let left = racy_for(&fresh, at).expect("fresh: wait");
+        assert!(left > Duration::from_millis(10) && left <= RACY, "{left:?}");
+        assert!(!trusted(&fresh, at));
+        let old: Stamp = Some((1, at - RACY * 2, 7));
+        assert_eq!(racy_for(&old, at), None);
+        assert!(trusted(&old, at));
+        let future: Stamp = Some((1, at + Duration::from_secs(60), 7));
+        assert_eq!(
+            racy_for(&future, at),
+            None,
+            "a skewed clock is not waited for"
+        );
+        assert_eq!(racy_for(&None, at), None);
+    }
 
     #[test]
     fn recent_stamps_are_not_trusted() {

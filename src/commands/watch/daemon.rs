@@ -8,7 +8,7 @@ use std::path::{Path, PathBuf};
 use std::sync::atomic::{AtomicBool, Ordering};
 use std::time::{Instant, SystemTime};
 
-use super::cache::{MeshCache, Stamp, stamp, trusted};
+use super::cache::{MeshCache, Stamp, racy_for, stamp, trusted};
 use super::files::{
     ignored, is_lineage_file, is_top_level_toml, raw_inputs, raw_name, safe_name, top_level_tomls,
 };
@@ -221,6 +221,13 @@ impl<'a> Daemon<'a> {
         let entry = self.entries.get_mut(file).expect("entry exists");
         if entry.retry_at.is_none() && entry.last.as_ref() == Some(&now) {
             return; // nothing changed since the last finished build
+        }
+        // An input modified a moment ago (an exporter's files land together
+        // but their events one by one): build once it has settled, so the
+        // build's stamps are trusted and the later events find nothing new.
+        if let Some(wait) = now.values().filter_map(|s| racy_for(s, taken)).max() {
+            entry.retry_at = Some(Instant::now() + wait);
+            return;
         }
         entry.retry_at = None;
 
