@@ -10,7 +10,7 @@ use std::path::Path;
 use criterion::{Criterion, Throughput, criterion_group, criterion_main};
 use kindred::genetics::population::summary::summarise;
 use kindred::genetics::population::{
-    Children, Founders, Mating, Migration, Population, Size, World, simulate,
+    Children, Founders, Mating, Migration, Mutation, Population, Size, World, simulate,
 };
 
 /// Homozygous founders of two groups, one of each sex per group.
@@ -64,6 +64,7 @@ fn bench(c: &mut Criterion) {
         mating: Mating::Random,
         children: Children::Fill,
         joins: Vec::new(),
+        mutation: Mutation::default(),
     };
     let route = |from, to| Migration {
         from,
@@ -86,15 +87,16 @@ fn bench(c: &mut Criterion) {
     group.bench_function("1e6_x_20_generations", |b| {
         b.iter(|| {
             let mut people = 0usize;
+            let mut alleles = lineage.alleles.clone();
             simulate(
                 &world,
                 &lineage.genome,
-                &lineage.alleles,
+                &mut alleles,
                 &family,
                 1,
-                |cohort| {
+                |cohort, table| {
                     people += cohort.len();
-                    black_box(summarise(cohort, &lineage.genome, &lineage.alleles));
+                    black_box(summarise(cohort, &lineage.genome, table));
                 },
             );
             assert_eq!(

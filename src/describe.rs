@@ -9,7 +9,7 @@
 use serde_json::{Map, Value, json};
 
 use crate::genetics::expression::{ColourPhenotype, Phenotype, ShapeExpression, phenotype};
-use crate::genetics::{AlleleId, GeneKind, Genotype, Homolog};
+use crate::genetics::{AlleleId, Blend, GeneKind, Genotype, Homolog};
 use crate::lineage::Lineage;
 
 /// `{gene: [paternal, maternal]}`.
@@ -200,7 +200,8 @@ pub fn shape_key(lineage: &Lineage, expression: &ShapeExpression) -> String {
 }
 
 /// Where an allele came from: the chain of ancestors it was copied through,
-/// from the person's parent up to the founder that holds it.
+/// from the person's parent up to the founder that holds it, or to the
+/// person it arose in by mutation (whose parent holds another allele).
 pub fn allele_path(
     lineage: &Lineage,
     genotypes: &[Genotype],
@@ -211,15 +212,45 @@ pub fn allele_path(
     let mut chain = Vec::new();
     let mut at = person;
     let mut slot = side;
+    let allele = genotypes[person].allele(gene, side);
     while let Some((father, mother)) = lineage.pedigree.parents_of(at) {
         let from = genotypes[at].origin(&lineage.genome, gene, slot);
-        at = if slot == Homolog::Paternal {
+        let parent = if slot == Homolog::Paternal {
             father
         } else {
             mother
         };
+        if genotypes[parent].allele(gene, from) != allele {
+            break;
+        }
+        at = parent;
         chain.push(at);
         slot = from;
     }
     chain
+}
+
+/// A mutant's parents and, when they are not founders' alleles, the
+/// founders it mixes: `amara 0.62 + kwame 0.38`, or
+/// `north-g03-000001~m 0.50 + mei 0.50 = amara 0.31 + kwame 0.19 + mei 0.50`.
+pub fn blend_key(lineage: &Lineage, blend: &Blend) -> String {
+    let alleles = &lineage.alleles;
+    let [a, b] = blend.parents;
+    let mut s = format!(
+        "{} {:.2} + {} {:.2}",
+        alleles.label(a),
+        blend.share,
+        alleles.label(b),
+        1.0 - blend.share
+    );
+    if alleles.blend(a).is_some() || alleles.blend(b).is_some() {
+        let founders: Vec<String> = blend
+            .sources
+            .iter()
+            .map(|&(f, c)| format!("{} {c:.2}", lineage.pedigree.persons[f].id))
+            .collect();
+        s.push_str(" = ");
+        s.push_str(&founders.join(" + "));
+    }
+    s
 }

@@ -102,8 +102,17 @@ pub fn individual(lineage: &Lineage, inputs: &IndividualInputs<'_>, founders: &[
         None => {
             for (gene, e) in &inputs.phenotype.shapes {
                 for (allele, w) in e.by_allele() {
-                    if let AlleleKind::Shape { source, .. } = lineage.alleles.get(allele).kind {
-                        (gene, source, w.to_bits(), founders[source]).hash(&mut h);
+                    match &lineage.alleles.get(allele).kind {
+                        AlleleKind::Shape { source, .. } => {
+                            (gene, *source, w.to_bits(), founders[*source]).hash(&mut h);
+                        }
+                        AlleleKind::Blend(b) => {
+                            for &(source, c) in &b.sources {
+                                let x = (w * c).to_bits();
+                                ("blend", gene, source, x, founders[source]).hash(&mut h);
+                            }
+                        }
+                        AlleleKind::Colour { .. } | AlleleKind::Sex { .. } => {}
                     }
                 }
             }

@@ -27,6 +27,10 @@ pub struct Populated {
     pub population_of: Vec<Option<usize>>,
     /// Whether each person gets a mesh.
     pub expressed: Vec<bool>,
+    /// The lineage's alleles with the mutants the populations made.
+    pub alleles: AlleleTable,
+    /// Mutations not made because the allele table was full.
+    pub mutations_lost: u64,
 }
 
 /// Why the simulated persons do not fit the pedigree.
@@ -54,61 +58,71 @@ pub fn populate(
     let mut expressed = vec![true; persons.len()];
     let mut base: HashMap<(usize, u32), usize> = HashMap::new();
     let mut clash = None;
-    simulate(world, genome, alleles, &family, seed, |cohort: &Cohort| {
-        let population = &world.populations[cohort.population];
-        let (p, g) = (cohort.population, cohort.generation);
-        base.insert((p, g), persons.len());
-        let chosen = chosen(
-            cohort,
-            population.generations,
-            &population.name,
-            express,
-            seed,
-        );
-        let index = |m: Member| match m {
-            Member::Hand(h) => h,
-            Member::Sim {
-                population,
-                generation,
-                index,
-            } => base[&(population as usize, generation)] + index as usize,
-        };
-        // Couples with children only, in the cohort's couple order.
-        let mut children: Vec<Vec<usize>> = vec![Vec::new(); cohort.couples.len()];
-        for i in 0..cohort.len() {
-            match cohort.origin[i] {
-                Origin::Founder(h) => population_of[h] = Some(p),
-                Origin::Drawn(_) | Origin::Born(_) => {
-                    let id = sim_id(&population.name, g, i as u32);
-                    if taken.contains(id.as_str()) {
-                        clash.get_or_insert(id.clone());
+    let mut table = alleles.clone();
+    let mut mutations_lost = 0;
+    simulate(
+        world,
+        genome,
+        &mut table,
+        &family,
+        seed,
+        |cohort: &Cohort, _| {
+            mutations_lost += cohort.mutations_lost;
+            let population = &world.populations[cohort.population];
+            let (p, g) = (cohort.population, cohort.generation);
+            base.insert((p, g), persons.len());
+            let chosen = chosen(
+                cohort,
+                population.generations,
+                &population.name,
+                express,
+                seed,
+            );
+            let index = |m: Member| match m {
+                Member::Hand(h) => h,
+                Member::Sim {
+                    population,
+                    generation,
+                    index,
+                } => base[&(population as usize, generation)] + index as usize,
+            };
+            // Couples with children only, in the cohort's couple order.
+            let mut children: Vec<Vec<usize>> = vec![Vec::new(); cohort.couples.len()];
+            for i in 0..cohort.len() {
+                match cohort.origin[i] {
+                    Origin::Founder(h) => population_of[h] = Some(p),
+                    Origin::Drawn(_) | Origin::Born(_) => {
+                        let id = sim_id(&population.name, g, i as u32);
+                        if taken.contains(id.as_str()) {
+                            clash.get_or_insert(id.clone());
+                        }
+                        if let Origin::Born(c) = cohort.origin[i] {
+                            children[c as usize].push(persons.len());
+                        }
+                        persons.push(Person {
+                            id,
+                            kind: PersonKind::Simulated {
+                                sex: cohort.sexes[i],
+                                genotype: cohort.genotype(i),
+                                generation: g,
+                            },
+                        });
+                        population_of.push(Some(p));
+                        expressed.push(chosen(i));
                     }
-                    if let Origin::Born(c) = cohort.origin[i] {
-                        children[c as usize].push(persons.len());
-                    }
-                    persons.push(Person {
-                        id,
-                        kind: PersonKind::Simulated {
-                            sex: cohort.sexes[i],
-                            genotype: cohort.genotype(i),
-                            generation: g,
-                        },
-                    });
-                    population_of.push(Some(p));
-                    expressed.push(chosen(i));
                 }
             }
-        }
-        for (&(father, mother), children) in cohort.couples.iter().zip(children) {
-            if !children.is_empty() {
-                couples.push(Couple {
-                    father: index(father),
-                    mother: index(mother),
-                    children,
-                });
+            for (&(father, mother), children) in cohort.couples.iter().zip(children) {
+                if !children.is_empty() {
+                    couples.push(Couple {
+                        father: index(father),
+                        mother: index(mother),
+                        children,
+                    });
+                }
             }
-        }
-    });
+        },
+    );
     if let Some(id) = clash {
         return Err(PopulateError::IdTaken(id));
     }
@@ -117,6 +131,8 @@ pub fn populate(
         pedigree,
         population_of,
         expressed,
+        alleles: table,
+        mutations_lost,
     })
 }
 

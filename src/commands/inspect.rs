@@ -4,7 +4,7 @@
 use std::fmt::Write as _;
 use std::io::Write;
 
-use crate::describe::{allele_path, express, hidden, shape_key};
+use crate::describe::{allele_path, blend_key, express, hidden, shape_key};
 use crate::error::{Error, Result};
 use crate::genetics::{GeneKind, Homolog};
 use crate::lineage::Lineage;
@@ -45,8 +45,10 @@ pub fn inspect(lineage: &Lineage, id: &str, out: &mut dyn Write) -> Result<()> {
     );
     let mut shapes = phenotype.shapes.iter();
     let mut next_shape = shapes.next();
+    // The mutants carried: gene, allele, the person it arose in.
+    let mut mutants = Vec::new();
     for (g, gene) in genome.genes.iter().enumerate() {
-        let side = |slot: Homolog| {
+        let mut side = |slot: Homolog| {
             let allele = genotype.allele(g, slot);
             let label = alleles.label(allele).to_string();
             let chain = allele_path(lineage, &family.genotypes, person, g, slot);
@@ -59,7 +61,9 @@ pub fn inspect(lineage: &Lineage, id: &str, out: &mut dyn Write) -> Result<()> {
                     .collect();
                 let _ = write!(s, " via {}", names.join(" < "));
             }
-            if gene.kind == GeneKind::Shape && pedigree.persons[holder].id != label {
+            if alleles.blend(allele).is_some() {
+                mutants.push((g, allele, holder));
+            } else if gene.kind == GeneKind::Shape && pedigree.persons[holder].id != label {
                 s.push_str(" (carried)");
             }
             s
@@ -80,12 +84,11 @@ pub fn inspect(lineage: &Lineage, id: &str, out: &mut dyn Write) -> Result<()> {
             }
             GeneKind::Sex => family.sexes[person].to_string(),
         };
+        let (paternal, maternal) = (side(Homolog::Paternal), side(Homolog::Maternal));
         let _ = writeln!(
             text,
-            "{:<20} {:<34} {:<34} {expressed}",
+            "{:<20} {paternal:<34} {maternal:<34} {expressed}",
             gene.name,
-            side(Homolog::Paternal),
-            side(Homolog::Maternal)
         );
     }
     let _ = writeln!(text, "\ntraits");
@@ -102,6 +105,20 @@ pub fn inspect(lineage: &Lineage, id: &str, out: &mut dyn Write) -> Result<()> {
         .into_iter()
         .map(|(g, a)| format!("{}: {} (recessive)", genome.genes[g].name, alleles.label(a)))
         .collect();
+    if !mutants.is_empty() {
+        let _ = writeln!(text, "\nmutant alleles");
+    }
+    for (g, a, arose) in mutants {
+        let blend = alleles.blend(a).map(|b| blend_key(lineage, b));
+        let _ = writeln!(
+            text,
+            "  {}: {} = {} (arose in {})",
+            genome.genes[g].name,
+            alleles.label(a),
+            blend.unwrap_or_default(),
+            pedigree.persons[arose].id
+        );
+    }
     let _ = writeln!(text, "\ncarries hidden");
     if hidden.is_empty() {
         let _ = writeln!(text, "  nothing");

@@ -27,15 +27,16 @@ pub fn report(path: &Path, load: &LoadOptions, folder: &Path, out: &mut dyn Writ
             path.display()
         )));
     }
-    let rows = summaries(&lineage);
-    let json = summary_json(&lineage, &rows);
+    let summaries = summaries(&lineage);
+    let json = summary_json(&lineage, &summaries);
+    let rows = &summaries.rows;
     let mut text = serde_json::to_string_pretty(&json)
         .map_err(|e| Error::System(format!("cannot encode the summary: {e}")))?;
     text.push('\n');
     std::fs::create_dir_all(folder).map_err(|e| Error::io("create", folder, e))?;
     let (json_path, svg_path) = (folder.join(SUMMARY_JSON), folder.join(SUMMARY_SVG));
     std::fs::write(&json_path, text).map_err(|e| Error::io("write", &json_path, e))?;
-    std::fs::write(&svg_path, svg::plot(&lineage, &rows))
+    std::fs::write(&svg_path, svg::plot(&lineage, rows))
         .map_err(|e| Error::io("write", &svg_path, e))?;
     let people: u64 = rows.iter().map(|r| r.size).sum();
     writeln!(

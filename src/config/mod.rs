@@ -9,7 +9,8 @@
 //! `confine.rs` (paths that leave the lineage's folder), `genes.rs` (the
 //! genome and names of genes and traits), `founders.rs` (founders and their
 //! alleles), `pedigree.rs` (ids and couples), `mesh.rs` (mesh settings and
-//! regions); `field.rs` builds the field paths problems name, `convert.rs`
+//! regions), `population.rs` (populations, migrations, `[output]`) and
+//! `mutation.rs` (a population's `mutation` table); `field.rs` builds the field paths problems name, `convert.rs`
 //! turns the schema's enums into the domain's.
 
 pub mod raw;
@@ -23,6 +24,7 @@ mod genes;
 mod genome;
 mod lines;
 mod mesh;
+mod mutation;
 mod pedigree;
 mod population;
 mod source;
@@ -156,7 +158,7 @@ impl Validator<'_> {
             .map(|spec| FounderDraft { spec })
             .collect();
         let dominance = self.dominance(&file.dominance, &genome);
-        let (alleles, founder_genotypes) =
+        let (mut alleles, founder_genotypes) =
             self.founder_alleles(&genome, &drafts, &ids.index, seed as u64, &file.dominance);
         if alleles.len() >= MAX_ALLELES {
             // `intern` saturated: some genotypes hold a placeholder id.
@@ -178,7 +180,13 @@ impl Validator<'_> {
         warnings.extend(self.carrier_warnings(&genome, &alleles, &dominance, &pedigree));
         let (pedigree, populations) = match plan {
             None => (pedigree, None),
-            Some(plan) => self.populate(pedigree, &genome, &alleles, plan, seed.max(0) as u64)?,
+            Some(plan) => {
+                if !self.mutation_capacity(&file.population, &plan.0, alleles.len()) {
+                    return None;
+                }
+                let seed = seed.max(0) as u64;
+                self.populate(pedigree, &genome, &mut alleles, plan, seed, &mut warnings)?
+            }
         };
         let mut meshes = meshes;
         meshes.resize(pedigree.persons.len(), None);

@@ -8,6 +8,8 @@ use toml::Spanned;
 use super::field::Field;
 use super::pedigree::Ids;
 use super::{Validator, schema};
+use crate::error::Problem;
+use crate::genetics::alleles::MAX_ALLELES;
 use crate::genetics::pedigree::Pedigree;
 use crate::genetics::population::{
     Children, Founders, Join, MAX_COHORT, Mating, Migration, Population, Size, World,
@@ -22,14 +24,17 @@ pub const MAX_GENERATIONS: i64 = 999;
 pub const MAX_CHILDREN: f64 = 20.0;
 
 impl Validator<'_> {
-    /// Simulates the populations into the pedigree (unless plan only).
+    /// Simulates the populations into the pedigree (unless plan only); the
+    /// mutants they make join `alleles`, and `warnings` says if some could
+    /// not (the allele table was full).
     pub(super) fn populate(
         &mut self,
         hand: Pedigree,
         genome: &Genome,
-        alleles: &AlleleTable,
+        alleles: &mut AlleleTable,
         (world, express): (World, Express),
         seed: u64,
+        warnings: &mut Vec<Problem>,
     ) -> Option<(Pedigree, Option<Populations>)> {
         let hand_written = hand.persons.len();
         if self.plan_only {
@@ -44,6 +49,17 @@ impl Validator<'_> {
         }
         match populate(&hand, genome, alleles, (&world, &express), seed) {
             Ok(done) => {
+                *alleles = done.alleles;
+                if done.mutations_lost > 0 {
+                    warnings.push(self.source.problem(
+                        0..0,
+                        "population",
+                        format!(
+                            "{} mutations were not made: the lineage's allele table is full ({MAX_ALLELES} alleles); lower the mutation rates",
+                            done.mutations_lost
+                        ),
+                    ));
+                }
                 let plan = Populations {
                     world,
                     express,
@@ -203,6 +219,7 @@ impl Validator<'_> {
         });
         let mating = self.mating(def.mating.as_ref(), field, genome);
         let children = self.children(def.children.as_ref(), field);
+        let mutation = self.mutation(def.mutation.as_ref(), field, genome);
         let mut joins = Vec::new();
         for (j, join) in def.join.iter().enumerate() {
             let join = join.get_ref();
@@ -243,6 +260,7 @@ impl Validator<'_> {
             mating: mating?,
             children: children?,
             joins,
+            mutation,
         })
     }
 

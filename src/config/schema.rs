@@ -347,6 +347,20 @@ pub struct PopulationDef {
     /// Hand-written persons joining the adults of a generation.
     #[serde(default)]
     pub join: Vec<Spanned<JoinDef>>,
+    /// `{ rate = r, genes = { gene = r } }`: new alleles by mutation.
+    pub mutation: Option<Spanned<MutationDef>>,
+}
+
+/// `mutation = { rate = 1e-4, genes = { chin_width = 1e-3 } }`.
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct MutationDef {
+    /// Probability that a transmitted copy of each shape gene mutates
+    /// (default 0).
+    pub rate: Option<Spanned<f64>>,
+    /// Per-gene rates, overriding `rate`.
+    #[serde(default)]
+    pub genes: BTreeMap<Name, Spanned<f64>>,
 }
 
 /// A population's founders. (Untagged: inner values carry no spans; the

@@ -2,7 +2,8 @@
 //!
 //! Alleles are interned once per lineage: a shape allele is identified by its
 //! gene and the founder whose mesh it comes from, a colour allele by its gene
-//! and symbol, a sex allele by `X`/`Y`. Genotypes then hold small
+//! and symbol, a sex allele by `X`/`Y`, a mutant (a [`Blend`] made in a
+//! population) by its gene and where it arose. Genotypes then hold small
 //! [`AlleleId`]s.
 
 use std::collections::HashMap;
@@ -43,6 +44,44 @@ pub enum AlleleKind {
         /// `Y` (true) or `X` (false).
         y: bool,
     },
+    /// A shape allele made by mutation in a population: a weighted mix of
+    /// two existing alleles of its gene.
+    Blend(Blend),
+}
+
+/// A mutant shape allele: `share` of the allele that mutated and `1 -
+/// share` of another allele of the same gene. Its deformation is the same
+/// mix of theirs, written out as founders' deformations (`sources`), so a
+/// blend of blends is still a mix of founders.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Blend {
+    /// The allele that mutated, then the allele blended into it.
+    pub parents: [AlleleId; 2],
+    /// The share of `parents[0]`, within `(0, 1)`.
+    pub share: f64,
+    /// `(founder, coefficient)`, by founder index, coefficients > 0 summing
+    /// to 1: the founders whose deformations it mixes.
+    pub sources: Vec<(usize, f64)>,
+    /// Dominant in [`DominanceMode::Complete`]: that of the parent with the
+    /// larger share (the mutated one at one half).
+    pub dominant: bool,
+    /// Weight in [`DominanceMode::Incomplete`]: the parents' weights mixed
+    /// by their shares.
+    pub weight: f64,
+}
+
+impl AlleleKind {
+    /// A shape allele's `(dominant, weight)`; `None` for colour and sex
+    /// alleles.
+    pub fn shape_traits(&self) -> Option<(bool, f64)> {
+        match self {
+            AlleleKind::Shape {
+                dominant, weight, ..
+            } => Some((*dominant, *weight)),
+            AlleleKind::Blend(b) => Some((b.dominant, b.weight)),
+            AlleleKind::Colour { .. } | AlleleKind::Sex { .. } => None,
+        }
+    }
 }
 
 /// One allele.
@@ -124,9 +163,18 @@ impl AlleleTable {
 
     /// Whether the allele is dominant (colour symbol or complete-dominance shape allele).
     pub fn is_dominant(&self, id: AlleleId) -> bool {
-        match self.get(id).kind {
-            AlleleKind::Shape { dominant, .. } | AlleleKind::Colour { dominant } => dominant,
+        match &self.get(id).kind {
+            AlleleKind::Shape { dominant, .. } | AlleleKind::Colour { dominant } => *dominant,
+            AlleleKind::Blend(b) => b.dominant,
             AlleleKind::Sex { .. } => false,
+        }
+    }
+
+    /// The mutant's blend, if the allele is one.
+    pub fn blend(&self, id: AlleleId) -> Option<&Blend> {
+        match &self.get(id).kind {
+            AlleleKind::Blend(b) => Some(b),
+            _ => None,
         }
     }
 }

@@ -6,7 +6,7 @@
 //! colour it indexes.
 
 use super::genome::{ColourRule, ColourTrait, GeneIndex, GeneKind, Genome};
-use super::{AlleleId, AlleleKind, AlleleTable, DominanceMode, Genotype, Sex};
+use super::{AlleleId, AlleleTable, DominanceMode, Genotype, Sex};
 
 /// The expressed mix of a shape gene's two alleles: `[paternal, maternal]`
 /// with weights summing to 1. A weight of 0 is a hidden allele.
@@ -67,12 +67,7 @@ pub fn express_shape(
 }
 
 fn shape_traits(alleles: &AlleleTable, id: AlleleId) -> (bool, f64) {
-    match alleles.get(id).kind {
-        AlleleKind::Shape {
-            dominant, weight, ..
-        } => (dominant, weight),
-        _ => (false, 1.0),
-    }
+    alleles.get(id).kind.shape_traits().unwrap_or((false, 1.0))
 }
 
 /// The phenotype of a colour trait.

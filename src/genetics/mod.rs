@@ -11,7 +11,7 @@ pub mod meiosis;
 pub mod pedigree;
 pub mod population;
 
-pub use alleles::{Allele, AlleleId, AlleleKind, AlleleTable, DominanceMode};
+pub use alleles::{Allele, AlleleId, AlleleKind, AlleleTable, Blend, DominanceMode};
 pub use genome::{
     Chromosome, ColourRule, ColourTrait, CrossoverModel, Gene, GeneIndex, GeneKind, Genome,
 };

@@ -552,28 +552,34 @@ impl Model {
 impl Model {
     /// One gene's expressed alleles as `(variant, weight)`, weights > 0, in
     /// the order of the expression's terms (empty when the gene is absent).
+    /// A mutant ([`AlleleKind::Blend`]) stands for its founders, each with
+    /// the allele's weight times its coefficient: everything expression
+    /// does is linear in these weights, so the mutant's deformation is the
+    /// mix of its parents'.
     fn mix(
         &self,
         shapes: &[(GeneIndex, ShapeExpression)],
         alleles: &AlleleTable,
         gene: GeneIndex,
     ) -> Mix {
-        shapes
-            .iter()
-            .find(|(g, _)| *g == gene)
-            .map(|(_, e)| {
-                e.by_allele()
-                    .into_iter()
-                    .filter(|&(_, w)| w > 0.0)
-                    .filter_map(|(a, w)| match alleles.get(a).kind {
-                        AlleleKind::Shape { source, .. } => {
-                            Some((self.variant[source] as usize, w as f32))
-                        }
-                        _ => None,
-                    })
-                    .collect()
-            })
-            .unwrap_or_default()
+        let Some((_, e)) = shapes.iter().find(|(g, _)| *g == gene) else {
+            return Mix::new();
+        };
+        let mut mix = Mix::new();
+        for (a, w) in e.by_allele().into_iter().filter(|&(_, w)| w > 0.0) {
+            match &alleles.get(a).kind {
+                AlleleKind::Shape { source, .. } => {
+                    mix.push((self.variant[*source] as usize, w as f32));
+                }
+                AlleleKind::Blend(b) => mix.extend(
+                    b.sources
+                        .iter()
+                        .map(|&(f, c)| (self.variant[f] as usize, (w * c) as f32)),
+                ),
+                AlleleKind::Colour { .. } | AlleleKind::Sex { .. } => {}
+            }
+        }
+        mix
     }
 }
 

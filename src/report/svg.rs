@@ -60,6 +60,19 @@ pub fn plot(lineage: &Lineage, rows: &[CohortSummary]) -> String {
             });
         }
     }
+    if super::mutates(lineage) {
+        let shape: Vec<usize> = lineage.genome.shape_genes().collect();
+        let mean = move |r: &CohortSummary| {
+            let total: u32 = shape.iter().map(|&g| r.alleles_present[g]).sum();
+            f64::from(total) / shape.len().max(1) as f64
+        };
+        let most = rows.iter().map(&mean).fold(1.0, f64::max).ceil();
+        panels.push(Panel {
+            title: "shape alleles present (mean per gene)".into(),
+            max: most,
+            value: Box::new(mean),
+        });
+    }
     let last = rows.iter().map(|r| r.generation).max().unwrap_or(0).max(1);
     let rows_of_panels = panels.len().div_ceil(COLUMNS);
     let legend = 28.0;

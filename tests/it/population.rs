@@ -6,7 +6,7 @@
 use kindred::genetics::AlleleKind;
 use kindred::genetics::population::summary::summarise;
 use kindred::genetics::population::{
-    Children, Cohort, Founders, Mating, Migration, Population, Size, World, simulate,
+    Children, Cohort, Founders, Mating, Migration, Mutation, Population, Size, World, simulate,
 };
 use kindred::lineage::Lineage;
 
@@ -67,6 +67,7 @@ fn population(name: &str, founders: Founders, size: u32, generations: u32) -> Po
         mating: Mating::Random,
         children: Children::Fill,
         joins: Vec::new(),
+        mutation: Mutation::default(),
     }
 }
 
@@ -81,7 +82,8 @@ fn pool(l: &Lineage, ids: &[&str], count: u32) -> Founders {
 fn run(l: &Lineage, world: &World, seed: u64) -> Vec<Cohort> {
     let family = l.breed();
     let mut out = Vec::new();
-    simulate(world, &l.genome, &l.alleles, &family, seed, |c| {
+    let mut alleles = l.alleles.clone();
+    simulate(world, &l.genome, &mut alleles, &family, seed, |c, _| {
         out.push(c.clone())
     });
     out

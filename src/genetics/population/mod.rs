@@ -17,8 +17,14 @@
 //! children (ChaCha's stream number), so adding a generation, or a population that
 //! sends no migrants, changes no one already simulated, and the result does
 //! not depend on the number of threads.
+//!
+//! A population may mutate (`mutation.rs`): once a cohort is bred, each
+//! shape gene copy it received may be replaced by a new allele blended from
+//! the one transmitted and another of the population's founding alleles,
+//! drawn from the cohort's stream `["population", name, t, "mutate"]`.
 
 pub mod mating;
+pub mod mutation;
 pub mod summary;
 
 use rand::{Rng, SeedableRng};
@@ -55,6 +61,24 @@ pub struct Population {
     pub children: Children,
     /// Hand-written persons who join the population's adults.
     pub joins: Vec<Join>,
+    /// New alleles by mutation (none by default).
+    pub mutation: Mutation,
+}
+
+/// Mutation in a population: per gene, the probability that a gene copy a
+/// child receives is replaced by a new allele ([`mutation`]).
+#[derive(Clone, Debug, Default, PartialEq)]
+pub struct Mutation {
+    /// One rate per gene, in genome order, within `0..=1` (0 for colour and
+    /// sex genes, which do not mutate); empty for no mutation.
+    pub rates: Vec<f64>,
+}
+
+impl Mutation {
+    /// Whether some gene mutates.
+    pub fn is_active(&self) -> bool {
+        self.rates.iter().any(|&r| r > 0.0)
+    }
 }
 
 /// Generation 0 of a population.
@@ -198,6 +222,11 @@ pub struct Cohort {
     /// The couples (father, mother) whose children these are.
     pub couples: Vec<(Member, Member)>,
     ancestry: Vec<f32>,
+    /// The alleles mutation made in this cohort, in the order made.
+    pub mutants: Vec<AlleleId>,
+    /// Mutations not made because the lineage's allele table was full
+    /// ([`super::alleles::MAX_ALLELES`]).
+    pub mutations_lost: u64,
 }
 
 impl Cohort {
@@ -214,6 +243,8 @@ impl Cohort {
             origin: Vec::new(),
             couples: Vec::new(),
             ancestry: Vec::new(),
+            mutants: Vec::new(),
+            mutations_lost: 0,
         }
     }
 
@@ -333,15 +364,18 @@ impl Current<'_> {
 }
 
 /// Simulates every population, calling `visit` once per cohort, generation
-/// by generation and population by population within one. `family` holds
-/// the hand-written pedigree's genotypes (founders, joiners).
+/// by generation and population by population within one, with the allele
+/// table as it is then. `family` holds the hand-written pedigree's
+/// genotypes (founders, joiners). Mutants are added to `alleles` as they
+/// arise (an allele already there under the same name keeps its id, so a
+/// run on the table a previous run grew gives the same cohorts).
 pub fn simulate(
     world: &World,
     genome: &Genome,
-    alleles: &AlleleTable,
+    alleles: &mut AlleleTable,
     family: &Family,
     seed: u64,
-    mut visit: impl FnMut(&Cohort),
+    mut visit: impl FnMut(&Cohort, &AlleleTable),
 ) {
     let components = world.populations.len() + 1;
     let mut current: Vec<Cohort> = world
@@ -352,8 +386,19 @@ pub fn simulate(
         .collect();
     let horizon = world.populations.iter().map(|p| p.generations).max();
     let Some(horizon) = horizon else { return };
+    // Each mutating population's founding alleles, per gene.
+    let founding: Vec<Option<mutation::Founding>> = world
+        .populations
+        .iter()
+        .zip(&current)
+        .map(|(p, c)| {
+            p.mutation
+                .is_active()
+                .then(|| mutation::founding(genome, c))
+        })
+        .collect();
     for cohort in &current {
-        visit(cohort);
+        visit(cohort, alleles);
     }
     for t in 0..horizon {
         let now = Current {
@@ -378,10 +423,18 @@ pub fn simulate(
             }
             next.push(cohort);
         }
+        // After everyone is bred: a mutant is interned in population order.
+        for ((cohort, population), founding) in
+            next.iter_mut().zip(&world.populations).zip(&founding)
+        {
+            if let Some(founding) = founding {
+                mutation::mutate(population, founding, genome, alleles, seed, cohort);
+            }
+        }
         current = next;
         for (cohort, population) in current.iter().zip(&world.populations) {
             if cohort.generation <= population.generations {
-                visit(cohort);
+                visit(cohort, alleles);
             }
         }
     }

@@ -1,5 +1,6 @@
 //! What a cohort looks like as a whole: allele frequencies per gene, mean
-//! ancestry from each founding population, mean colour class per trait.
+//! ancestry from each founding population, mean colour class per trait,
+//! how many alleles each gene has and how many mutation made.
 
 use rayon::prelude::*;
 
@@ -17,8 +18,15 @@ pub struct CohortSummary {
     pub size: u64,
     /// Male members.
     pub males: u64,
-    /// Copies of each allele, indexed by [`AlleleId`] (twice the size in all).
+    /// Copies of each allele, indexed by [`AlleleId`] (twice the size in
+    /// all), for the alleles the table held then (later mutants: none).
     pub allele_counts: Vec<u64>,
+    /// Per gene (genome order): how many distinct alleles are present.
+    pub alleles_present: Vec<u32>,
+    /// New alleles made by mutation in this cohort.
+    pub mutations: u64,
+    /// Mutations not made because the allele table was full.
+    pub mutations_lost: u64,
     /// Mean ancestry share from each founding population (the last share:
     /// hand-written persons who joined).
     pub ancestry: Vec<f64>,
@@ -32,7 +40,15 @@ impl CohortSummary {
         if self.size == 0 {
             return 0.0;
         }
-        self.allele_counts[usize::from(allele)] as f64 / (2 * self.size) as f64
+        self.count(allele) as f64 / (2 * self.size) as f64
+    }
+
+    /// Copies of an allele (0 for one made after this cohort).
+    pub fn count(&self, allele: AlleleId) -> u64 {
+        self.allele_counts
+            .get(usize::from(allele))
+            .copied()
+            .unwrap_or(0)
     }
 }
 
@@ -94,6 +110,12 @@ pub fn summarise(cohort: &Cohort, genome: &Genome, table: &AlleleTable) -> Cohor
             c.iter_mut().zip(z).for_each(|(c, z)| *c += z);
             (a, b, c)
         });
+    let mut alleles_present = vec![0u32; genes];
+    for (id, allele) in table.iter() {
+        if allele_counts[usize::from(id)] > 0 {
+            alleles_present[allele.gene] += 1;
+        }
+    }
     let size = cohort.len() as u64;
     let mean = |sum: f64| if size == 0 { 0.0 } else { sum / size as f64 };
     CohortSummary {
@@ -102,6 +124,9 @@ pub fn summarise(cohort: &Cohort, genome: &Genome, table: &AlleleTable) -> Cohor
         size,
         males: cohort.sexes.iter().filter(|&&s| s == Sex::Male).count() as u64,
         allele_counts,
+        alleles_present,
+        mutations: cohort.mutants.len() as u64,
+        mutations_lost: cohort.mutations_lost,
         ancestry: ancestry_sum
             .into_iter()
             .map(|a| mean(a as f64 / FIXED))
