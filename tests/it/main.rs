@@ -9,6 +9,7 @@ mod hostile;
 mod init;
 mod kill;
 mod mesh;
+mod mutation;
 mod ownership;
 mod pack;
 mod pedigree;

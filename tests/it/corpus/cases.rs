@@ -175,12 +175,16 @@ corpus! {
     mismatched_triangles => MESH,
     png_named_glb => MESH,
     draco_from_blender => MESH,
+    mutation_rate_out_of_range => LINEAGE,
+    mutation_unknown_gene => LINEAGE,
+    mutation_colour_gene => LINEAGE,
+    mutation_unknown_field => LINEAGE,
 }
 
 /// Where lineage errors must point: `(case, file, line:column, field and
 /// message)`. Checked on the committed goldens, so a bless that loses a
 /// location fails here.
-pub(crate) const LOCATED: [(&str, &str, &str, &str); 11] = [
+pub(crate) const LOCATED: [(&str, &str, &str, &str); 13] = [
     (
         "syntax_error",
         "syntax_error.toml",
@@ -241,6 +245,18 @@ pub(crate) const LOCATED: [(&str, &str, &str, &str); 11] = [
         "missing_colour.toml",
         "8:6",
         "founder \"adam\".colour.skin_2: founder 'adam' has no alleles for colour gene 'skin_2'",
+    ),
+    (
+        "mutation_rate_out_of_range",
+        "mutation_rate_out_of_range.toml",
+        "23:21",
+        "population[0].mutation.rate: must be between 0 and 1",
+    ),
+    (
+        "mutation_unknown_gene",
+        "mutation_unknown_gene.toml",
+        "23:37",
+        "population[0].mutation.genes.chin_widht: 'chin_widht' is not a gene of the genome (did you mean 'chin_width'?)",
     ),
 ];
 
