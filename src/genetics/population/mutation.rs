@@ -47,14 +47,17 @@ pub struct Founding {
 pub(crate) fn founding(genome: &Genome, founders: &Cohort) -> Founding {
     let genes = genome.len();
     let mut per_gene: Vec<Vec<AlleleId>> = vec![Vec::new(); genes];
+    // An id belongs to one gene: one flag per possible id is enough.
+    let mut seen = vec![false; usize::from(AlleleId::MAX) + 1];
     for member in founders.all_alleles().chunks(2 * genes) {
         for (g, &a) in member.iter().enumerate() {
-            per_gene[g % genes].push(a);
+            if !std::mem::replace(&mut seen[usize::from(a)], true) {
+                per_gene[g % genes].push(a);
+            }
         }
     }
     for alleles in &mut per_gene {
         alleles.sort_unstable();
-        alleles.dedup();
     }
     Founding { per_gene }
 }
