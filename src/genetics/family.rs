@@ -120,14 +120,17 @@ impl Conception {
     pub fn write_child(
         &self,
         genome: &Genome,
-        (father, mother): (&[AlleleId], &[AlleleId]),
+        parents: (&[AlleleId], &[AlleleId]),
         alleles: &mut [AlleleId],
         origins: &mut [u64],
     ) {
-        let genes = genome.len();
-        let (sperm, ovum) = alleles.split_at_mut(genes);
-        write_gamete_from(genome, father.split_at(genes), self.sperm(), sperm);
-        write_gamete_from(genome, mother.split_at(genes), self.ovum(), ovum);
+        self.chosen_masks(origins);
+        write_child(genome, parents, origins, alleles);
+    }
+
+    /// The chosen sperm's and ovum's masks, one per chromosome each, into
+    /// `origins` (`[sperm | ovum]`: the child's origin masks).
+    pub fn chosen_masks(&self, origins: &mut [u64]) {
         for (o, mask) in origins.iter_mut().zip(self.sperm().chain(self.ovum())) {
             *o = mask;
         }
@@ -157,6 +160,33 @@ impl Conception {
         }
         child
     }
+}
+
+/// Writes a child's alleles (`[paternal | maternal]`, one per gene each)
+/// from its parents' `[paternal | maternal]` allele slices and its origin
+/// masks (`[sperm | ovum]`, one per chromosome each, as
+/// [`Conception::chosen_masks`] gives them).
+pub fn write_child(
+    genome: &Genome,
+    (father, mother): (&[AlleleId], &[AlleleId]),
+    masks: &[u64],
+    alleles: &mut [AlleleId],
+) {
+    let (genes, chromosomes) = (genome.len(), genome.chromosomes.len());
+    let (sperm, ovum) = alleles.split_at_mut(genes);
+    let (from_father, from_mother) = masks.split_at(chromosomes);
+    write_gamete_from(
+        genome,
+        father.split_at(genes),
+        from_father.iter().copied(),
+        sperm,
+    );
+    write_gamete_from(
+        genome,
+        mother.split_at(genes),
+        from_mother.iter().copied(),
+        ovum,
+    );
 }
 
 /// One child of two genotypes from a fresh meiosis of each, of the requested

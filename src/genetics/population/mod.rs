@@ -30,7 +30,7 @@ pub mod summary;
 use rand::{Rng, SeedableRng};
 use rayon::prelude::*;
 
-use super::family::{Conception, Family};
+use super::family::{Conception, Family, write_child};
 use super::{AlleleId, AlleleTable, Genome, Sex};
 use crate::seed::{KindredRng, derive};
 
@@ -248,6 +248,27 @@ impl Cohort {
         }
     }
 
+    /// An empty cohort holding the storage of `old` (a cohort no longer
+    /// needed), so that breeding one generation after another reuses memory
+    /// already mapped instead of faulting in fresh pages each time.
+    fn reusing(
+        old: Option<Cohort>,
+        population: usize,
+        generation: u32,
+        genome: &Genome,
+        components: usize,
+    ) -> Self {
+        let mut cohort = Cohort::empty(population, generation, genome, components);
+        if let Some(old) = old {
+            let (mut alleles, mut origins, mut ancestry) = (old.alleles, old.origins, old.ancestry);
+            alleles.clear();
+            origins.clear();
+            ancestry.clear();
+            (cohort.alleles, cohort.origins, cohort.ancestry) = (alleles, origins, ancestry);
+        }
+        cohort
+    }
+
     /// Number of members.
     pub fn len(&self) -> usize {
         self.sexes.len()
@@ -400,6 +421,8 @@ pub fn simulate(
     for cohort in &current {
         visit(cohort, alleles);
     }
+    // The storage of the generation before the current one, per population.
+    let mut spare: Vec<Option<Cohort>> = Vec::new();
     for t in 0..horizon {
         let now = Current {
             cohorts: &current,
@@ -408,8 +431,9 @@ pub fn simulate(
         };
         let adults = mating::adults(world, &now, t, seed);
         let mut next = Vec::with_capacity(current.len());
+        let mut reuse = std::mem::take(&mut spare).into_iter();
         for (p, population) in world.populations.iter().enumerate() {
-            let mut cohort = Cohort::empty(p, t + 1, genome, components);
+            let mut cohort = Cohort::reusing(reuse.next().flatten(), p, t + 1, genome, components);
             if t < population.generations {
                 let couples = mating::pair(population, &adults[p], &now, genome, alleles, t, seed);
                 breed(
@@ -431,7 +455,10 @@ pub fn simulate(
                 mutation::mutate(population, founding, genome, alleles, seed, cohort);
             }
         }
-        current = next;
+        spare = std::mem::replace(&mut current, next)
+            .into_iter()
+            .map(Some)
+            .collect();
         for (cohort, population) in current.iter().zip(&world.populations) {
             if cohort.generation <= population.generations {
                 visit(cohort, alleles);
@@ -492,9 +519,9 @@ fn breed(
         mating::children_per_couple(population, couples.len(), size, t1 - 1, seed);
     let n = parents_of.as_ref().map_or(size, Vec::len);
     let (genes, chromosomes, k) = (genome.len(), genome.chromosomes.len(), now.components);
-    cohort.alleles = vec![0; n * 2 * genes];
-    cohort.origins = vec![0; n * 2 * chromosomes];
-    cohort.ancestry = vec![0.0; n * k];
+    cohort.alleles.resize(n * 2 * genes, 0);
+    cohort.origins.resize(n * 2 * chromosomes, 0);
+    cohort.ancestry.resize(n * k, 0.0);
     let mut couple_of = vec![0u32; n];
     let key = stream_key(seed, &population.name, t1, "child");
     let couple_list = parents_of.as_deref();
@@ -506,26 +533,50 @@ fn breed(
         .zip(couple_of.par_chunks_mut(BLOCK))
         .enumerate()
         .for_each_init(
-            || Conception::new(genome),
-            |scratch, (b, (((alleles, origins), ancestry), couple))| {
+            || (Conception::new(genome), Vec::with_capacity(BLOCK)),
+            |(scratch, pairs), (b, (((alleles, origins), ancestry), couple))| {
                 // One stream per block of children, its number the block's:
                 // a child's draws depend on its index, never on threads.
                 let mut rng = KindredRng::seed_from_u64(key);
                 rng.set_stream(b as u64);
-                let members = alleles
-                    .chunks_mut(2 * genes)
-                    .zip(origins.chunks_mut(2 * chromosomes))
-                    .zip(ancestry.chunks_mut(k))
-                    .zip(couple.iter_mut());
-                for (j, (((alleles, origins), ancestry), couple)) in members.enumerate() {
+                // 1. The draws, child after child as ever: its couple and
+                // its conception, whose masks are its origin masks. They
+                // need no parent.
+                for (j, (origins, couple)) in origins
+                    .chunks_mut(2 * chromosomes)
+                    .zip(couple.iter_mut())
+                    .enumerate()
+                {
                     *couple = match couple_list {
                         Some(list) => list[b * BLOCK + j],
                         None => rng.random_range(0..couples.len() as u32),
                     };
-                    let (father, mother) = couples[*couple as usize];
                     scratch.conceive_any(genome, &mut rng);
+                    scratch.chosen_masks(origins);
+                }
+                // 2. The parents, read in loops of independent loads the
+                // processor overlaps: they are scattered over the previous
+                // generation, and reading them one child at a time, between
+                // meioses, waited on memory for each.
+                pairs.clear();
+                pairs.extend(couple.iter().map(|&c| couples[c as usize]));
+                let touched = pairs.iter().fold(0u32, |acc, (father, mother)| {
+                    let (f, m) = (now.alleles(father.at), now.alleles(mother.at));
+                    let ends = [f[0], f[f.len() - 1], m[0], m[m.len() - 1]];
+                    let shares = now.ancestry(father.at, 0) + now.ancestry(mother.at, 0);
+                    ends.iter()
+                        .fold(acc ^ shares.to_bits(), |a, &x| a ^ u32::from(x))
+                });
+                std::hint::black_box(touched);
+                // 3. The children, from the parents now in cache.
+                let members = alleles
+                    .chunks_mut(2 * genes)
+                    .zip(origins.chunks(2 * chromosomes))
+                    .zip(ancestry.chunks_mut(k))
+                    .zip(pairs.iter());
+                for (((alleles, masks), ancestry), (father, mother)) in members {
                     let parents = (now.alleles(father.at), now.alleles(mother.at));
-                    scratch.write_child(genome, parents, alleles, origins);
+                    write_child(genome, parents, masks, alleles);
                     for (c, a) in ancestry.iter_mut().enumerate() {
                         *a = (now.ancestry(father.at, c) + now.ancestry(mother.at, c)) / 2.0;
                     }
