@@ -407,6 +407,20 @@ def tree_geometry(inds, couples, boxes, spacing, row_spacing, pos=None, connecto
             "widest": widest, "tallest": tallest}
 
 
+def descent_line(mid, level, cx, top, front):
+    """The polyline from a couple's midpoint down to `level`, across to the
+    child's x and down to `top` above its head, without repeated points (a
+    child straight under the midpoint)."""
+    pts = [mid, (mid[0], front, level), (cx, front, level), (cx, front, top)]
+    clean = [pts[0]]
+    for p in pts[1:]:
+        if max(abs(p[k] - clean[-1][k]) for k in range(3)) > 1e-6:
+            clean.append(p)
+    if len(clean) == 1:
+        clean.append((cx, front, top - 1e-3))
+    return clean
+
+
 def own_geometry(couples, place, box, widest, tallest, front):
     """Connectors of a manifest without "connectors": every couple's bar in
     the middle of its gap (bars of two families may merge)."""
@@ -440,15 +454,7 @@ def own_geometry(couples, place, box, widest, tallest, front):
             cx = place[ch][0]
             parents_low = min(bf[1], bm[1])
             bus = (parents_low + top) / 2 if top < parents_low else (mid[2] + top) / 2
-            pts = [mid, (mid[0], front, bus), (cx, front, bus), (cx, front, top)]
-            # Drop repeated points (a child straight under the midpoint).
-            clean = [pts[0]]
-            for p in pts[1:]:
-                if max(abs(p[k] - clean[-1][k]) for k in range(3)) > 1e-6:
-                    clean.append(p)
-            if len(clean) == 1:
-                clean.append((cx, front, top - 1e-3))
-            descents.append((f, mo, ch, clean))
+            descents.append((f, mo, ch, descent_line(mid, bus, cx, top, front)))
     return marriages, descents
 
 
@@ -492,14 +498,7 @@ def shared_geometry(connectors, couples, place, box, boxes, spacing, row_spacing
             bar = Z(seg["from"][1])
             top = box(ch)[3] + 0.06 * tallest
             cx = place[ch][0]
-            pts = [mid, (mid[0], front, bar), (cx, front, bar), (cx, front, top)]
-            clean = [pts[0]]
-            for p in pts[1:]:
-                if max(abs(p[k] - clean[-1][k]) for k in range(3)) > 1e-6:
-                    clean.append(p)
-            if len(clean) == 1:
-                clean.append((cx, front, top - 1e-3))
-            descents.append((f, mo, ch, clean))
+            descents.append((f, mo, ch, descent_line(mid, bar, cx, top, front)))
     return marriages, descents
 
 

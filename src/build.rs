@@ -117,11 +117,7 @@ pub fn build_claimed(
         .map(|p| job(lineage, model, &family, p, global, &founder_prints))
         .collect();
 
-    let threads = worker_threads(options.jobs)?;
-    let pool = rayon::ThreadPoolBuilder::new()
-        .num_threads(threads)
-        .build()
-        .map_err(|e| Error::System(format!("cannot start {threads} worker threads: {e}")))?;
+    let pool = worker_pool(options.jobs)?;
     let bar = progress_bar(options.progress, jobs.len() as u64);
     let results: Vec<Result<bool>> = pool.install(|| {
         jobs.par_iter()
@@ -214,6 +210,15 @@ pub fn worker_threads(jobs: Option<usize>) -> Result<usize> {
         ))),
         Some(n) => Ok(n),
     }
+}
+
+/// A pool of [`worker_threads`] for a build.
+pub(crate) fn worker_pool(jobs: Option<usize>) -> Result<rayon::ThreadPool> {
+    let threads = worker_threads(jobs)?;
+    rayon::ThreadPoolBuilder::new()
+        .num_threads(threads)
+        .build()
+        .map_err(|e| Error::System(format!("cannot start {threads} worker threads: {e}")))
 }
 
 pub(crate) fn progress_bar(enabled: bool, len: u64) -> Option<indicatif::ProgressBar> {

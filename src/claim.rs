@@ -69,17 +69,7 @@ impl Claim {
     pub fn take(out: &Path, lineage: &Lineage, waiting: &mut dyn FnMut(&str)) -> Result<Claim> {
         let target = resolve(out)?;
         refuse_lineage_files(out, &target, lineage)?;
-        refuse_read_only(out, &target)?;
-        let lock = lock(&target, waiting)?;
-        // Under the lock: what is there now is what this build replaces.
-        restore_aside(&target)?;
-        check_owned(out, &target)?;
-        remove_stale(&target);
-        Ok(Claim {
-            target,
-            lineage: lineage.name.clone(),
-            _lock: lock,
-        })
+        Self::locked(out, target, &lineage.name, waiting)
     }
 
     /// Claims `out` for `kindred merge` of shard folders of `lineage`: the
@@ -103,6 +93,18 @@ impl Claim {
                 )));
             }
         }
+        Self::locked(out, target, lineage, waiting)
+    }
+
+    /// The claim of `out` (resolved to `target`) once its inputs are known
+    /// to be safe: not read-only, locked, and under the lock what is there
+    /// now is what this build replaces (restored, owned, stale scratch gone).
+    fn locked(
+        out: &Path,
+        target: PathBuf,
+        lineage: &str,
+        waiting: &mut dyn FnMut(&str),
+    ) -> Result<Claim> {
         refuse_read_only(out, &target)?;
         let lock = lock(&target, waiting)?;
         restore_aside(&target)?;

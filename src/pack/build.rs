@@ -8,9 +8,7 @@ use rayon::prelude::*;
 
 use super::writer::{Part, node};
 use super::{Pack, part_count, part_path, part_range};
-use crate::build::{
-    BuildOptions, BuildReport, details, progress_bar, worker_threads, write_manifest,
-};
+use crate::build::{BuildOptions, BuildReport, details, progress_bar, worker_pool, write_manifest};
 use crate::claim::Claim;
 use crate::error::{Error, Result};
 use crate::fingerprint::{self, STATE};
@@ -34,11 +32,7 @@ pub fn build_claimed(
     options: &BuildOptions,
 ) -> Result<BuildReport> {
     let started = Instant::now();
-    let threads = worker_threads(options.jobs)?;
-    let pool = rayon::ThreadPoolBuilder::new()
-        .num_threads(threads)
-        .build()
-        .map_err(|e| Error::System(format!("cannot start {threads} worker threads: {e}")))?;
+    let pool = worker_pool(options.jobs)?;
     let family = lineage.breed();
     let drawing = lay_out(&lineage.pedigree);
     let staging = Staging::begin(claim)?;

@@ -6,11 +6,10 @@
 use std::path::{Path, PathBuf};
 
 use glam::Vec3;
-use kindred::mesh::glb::{GlbContent, write};
-use kindred::mesh::{MeshFile, Primitive, Topology};
+use kindred::mesh::MeshFile;
 use serde_json::json;
 
-use crate::support::{golden, kindred, root};
+use crate::support::{glb_bytes, golden, kindred, one_primitive, root};
 
 fn s(p: &Path) -> &str {
     p.to_str().expect("UTF-8 temp path")
@@ -126,20 +125,7 @@ pub fn blob(rings: usize, segments: usize) -> MeshFile {
         },
         ..Default::default()
     };
-    MeshFile {
-        topology: Topology {
-            primitives: vec![Primitive {
-                vertices: 0..positions.len(),
-                indices,
-                uvs: Some(uvs),
-                material: Some(0),
-            }],
-            materials: vec![material([0.2, 0.5, 0.1])],
-        },
-        positions,
-        normals: None,
-        warnings: Vec::new(),
-    }
+    one_primitive(positions, uvs, indices, material([0.2, 0.5, 0.1]))
 }
 
 /// The blob with a horn of `height` pointing out at `towards`, scaled by
@@ -162,23 +148,22 @@ pub fn creature(base: &MeshFile, towards: Vec3, height: f32, size: f32, rgb: [f3
     m
 }
 
-pub fn write_glb(path: &Path, mesh: &MeshFile, extras: serde_json::Value) {
+/// The GLB of a synthetic founder, normals recomputed as kindred does.
+pub fn creature_glb(mesh: &MeshFile, extras: &serde_json::Value) -> Vec<u8> {
     let mut normals = Vec::new();
     let welds = kindred::mesh::normals::Welds::new([mesh.positions.as_slice()]);
     kindred::mesh::normals::recompute(&mesh.topology, &mesh.positions, &welds, &mut normals);
-    let mut bytes = Vec::new();
-    write(
-        &GlbContent {
-            topology: &mesh.topology,
-            positions: &mesh.positions,
-            normals: &normals,
-            name: "creature",
-            extras: &extras,
-            colours: &[],
-        },
-        &mut bytes,
-    );
-    std::fs::write(path, bytes).expect("write GLB");
+    glb_bytes(
+        &mesh.topology,
+        &mesh.positions,
+        &normals,
+        "creature",
+        extras,
+    )
+}
+
+pub fn write_glb(path: &Path, mesh: &MeshFile, extras: serde_json::Value) {
+    std::fs::write(path, creature_glb(mesh, &extras)).expect("write GLB");
 }
 
 /// Four creatures: horns on top, in front, on the side; one plain.

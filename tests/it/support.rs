@@ -236,3 +236,53 @@ pub fn scratch_beside(out: &Path) -> Vec<String> {
         })
         .unwrap_or_default()
 }
+
+// ------------------------------------------------ synthetic meshes and GLBs
+
+/// A mesh of one primitive with UVs and one material: the shape every
+/// synthetic founder of the tests (grids, blobs) is built on.
+pub fn one_primitive(
+    positions: Vec<glam::Vec3>,
+    uvs: Vec<[f32; 2]>,
+    indices: Vec<u32>,
+    material: gltf_json::Material,
+) -> kindred::mesh::MeshFile {
+    kindred::mesh::MeshFile {
+        topology: kindred::mesh::Topology {
+            primitives: vec![kindred::mesh::Primitive {
+                vertices: 0..positions.len(),
+                indices,
+                uvs: Some(uvs),
+                material: Some(0),
+            }],
+            materials: vec![material],
+        },
+        positions,
+        normals: None,
+        warnings: Vec::new(),
+    }
+}
+
+/// The bytes of a GLB of a synthetic mesh, written as kindred writes an
+/// individual (no colours): the one writer of the tests' GLBs.
+pub fn glb_bytes(
+    topology: &kindred::mesh::Topology,
+    positions: &[glam::Vec3],
+    normals: &[glam::Vec3],
+    name: &str,
+    extras: &serde_json::Value,
+) -> Vec<u8> {
+    let mut out = Vec::new();
+    kindred::mesh::glb::write(
+        &kindred::mesh::glb::GlbContent {
+            topology,
+            positions,
+            normals,
+            name,
+            extras,
+            colours: &[],
+        },
+        &mut out,
+    );
+    out
+}

@@ -12,7 +12,7 @@ use std::time::{Duration, Instant};
 use glam::Vec3;
 use serde_json::{Value, json};
 
-use crate::init::{blob, creature, write_glb};
+use crate::init::{blob, creature, creature_glb, write_glb};
 use crate::support::kindred;
 
 const TIMEOUT: Duration = Duration::from_secs(30);
@@ -122,26 +122,19 @@ impl Drop for Watch {
     }
 }
 
-fn glb_bytes(mesh: &kindred::mesh::MeshFile, scratch: &Path) -> Vec<u8> {
-    write_glb(scratch, mesh, Value::Null);
-    fs::read(scratch).expect("GLB")
-}
-
 /// What export_founders.py does: each GLB written into a temporary folder in
-/// the drop folder and moved into place, `gap` apart; the folder removed;
-/// `founders.json` written last through a temporary file.
+/// the drop folder and moved into place, `gap` apart; `founders.json`
+/// written last through a temporary file; the folder removed.
 fn export(drop: &Path, meshes: &[kindred::mesh::MeshFile], gap: Duration) {
-    let scratch = drop.with_extension("scratch.glb");
     let tmp = drop.join(".kindred-export-abc123");
     fs::create_dir(&tmp).expect("export folder");
     for (name, mesh) in NAMES.iter().zip(meshes) {
         let part = tmp.join(format!("{name}.glb"));
-        fs::write(&part, glb_bytes(mesh, &scratch)).expect("write part");
+        fs::write(&part, creature_glb(mesh, &Value::Null)).expect("write part");
         std::thread::sleep(gap);
         fs::rename(&part, drop.join(format!("{name}.glb"))).expect("move into place");
         std::thread::sleep(gap);
     }
-    fs::remove_dir(&tmp).expect("remove export folder");
     let entries: Vec<Value> = NAMES
         .iter()
         .map(|n| json!({ "name": n, "mesh": format!("{n}.glb"), "sex": null }))
@@ -149,6 +142,7 @@ fn export(drop: &Path, meshes: &[kindred::mesh::MeshFile], gap: Duration) {
     let list = drop.join("founders.json.tmp");
     fs::write(&list, json!({ "founders": entries }).to_string()).expect("founders.json");
     fs::rename(&list, drop.join("founders.json")).expect("rename");
+    fs::remove_dir(&tmp).expect("remove export folder");
 }
 
 #[test]
@@ -217,9 +211,8 @@ fn a_build_that_changed_nothing_does_not_run_blender_again() {
     assert_eq!(count(), 1, "Blender ran again:\n{}", watch.log());
 
     // A real change runs it again.
-    let scratch = bin.path().join("scratch.glb");
     let changed = creature(&blob(10, 16), Vec3::Y, 0.9, 1.0, [0.3, 0.3, 0.3]);
-    fs::write(&founder, glb_bytes(&changed, &scratch)).expect("change");
+    fs::write(&founder, creature_glb(&changed, &Value::Null)).expect("change");
     watch.wait_ok(3);
     watch.wait("the second tree", |_| count() == 2);
 }

@@ -92,18 +92,7 @@ pub(crate) fn limit_primitives() {
     };
     let normals = vec![Vec3::Z; positions.len()];
     let extras = serde_json::json!({});
-    let mut bytes = Vec::new();
-    glb::write(
-        &GlbContent {
-            topology: &topology,
-            positions: &positions,
-            normals: &normals,
-            name: "many",
-            extras: &extras,
-            colours: &[],
-        },
-        &mut bytes,
-    );
+    let bytes = glb_bytes(&topology, &positions, &normals, "many", &extras);
     std::fs::write(tmp.path().join("meshes/many.glb"), bytes).expect("write");
     expect_generated_failure("generated_too_many_primitives", &tmp, &path, MESH);
 }

@@ -60,19 +60,7 @@ pub(crate) fn founder_glb(bump: f32, extra_eye_vertex: bool) -> Vec<u8> {
     };
     let normals = vec![Vec3::Z; positions.len()];
     let extras = serde_json::json!({});
-    let mut out = Vec::new();
-    glb::write(
-        &GlbContent {
-            topology: &topology,
-            positions: &positions,
-            normals: &normals,
-            name: "founder",
-            extras: &extras,
-            colours: &[],
-        },
-        &mut out,
-    );
-    out
+    glb_bytes(&topology, &positions, &normals, "founder", &extras)
 }
 
 /// Rewrites a GLB's JSON chunk with `f` (the binary chunk is kept).
@@ -165,19 +153,13 @@ pub(crate) fn synthetic_meshes() -> BTreeMap<&'static str, Vec<u8>> {
         let mut mesh = glb::read(&a).expect("the synthetic founder reads");
         mesh.topology.primitives[0].indices[..6].copy_from_slice(&[0, 1, 3, 1, 4, 3]);
         let normals = mesh.normals.clone().expect("normals");
-        let mut out = Vec::new();
-        glb::write(
-            &GlbContent {
-                topology: &mesh.topology,
-                positions: &mesh.positions,
-                normals: &normals,
-                name: "founder",
-                extras: &serde_json::json!({}),
-                colours: &[],
-            },
-            &mut out,
-        );
-        out
+        glb_bytes(
+            &mesh.topology,
+            &mesh.positions,
+            &normals,
+            "founder",
+            &serde_json::json!({}),
+        )
     });
     // A PNG image named `.glb` (signature, IHDR, IDAT, IEND of a 1x1 image).
     m.insert(

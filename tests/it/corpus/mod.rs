@@ -25,10 +25,10 @@ use std::path::{Path, PathBuf};
 
 use glam::Vec3;
 use kindred::error::exit;
-use kindred::mesh::glb::{self, GlbContent};
+use kindred::mesh::glb;
 use kindred::mesh::{Primitive, Topology};
 
-use crate::support::{files as snapshot, golden_file, kindred, root};
+use crate::support::{files as snapshot, glb_bytes, golden_file, kindred, root};
 
 const CORPUS: &str = "tests/corpus";
 const LINEAGE: u8 = exit::LINEAGE;

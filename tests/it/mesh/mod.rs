@@ -11,11 +11,11 @@ use glam::Vec3;
 use kindred::genetics::expression::{ShapeExpression, express_shape};
 use kindred::genetics::{GeneIndex, GeneKind, Sex};
 use kindred::lineage::{LandmarkAt, Lineage, RegionSource};
+use kindred::mesh::MeshFile;
 use kindred::mesh::assets::{load_assets, model};
 use kindred::mesh::model::{Model, ModelInputs};
-use kindred::mesh::{MeshFile, Primitive, Topology};
 
-use crate::support::{assert_binomial, lineage, lineage_str, person, read};
+use crate::support::{assert_binomial, lineage, lineage_str, one_primitive, person, read};
 mod chin;
 mod normals;
 mod synthetic;
@@ -50,20 +50,7 @@ pub fn grid(cols: usize, rows: usize, flip: bool) -> MeshFile {
         name: Some("skin".into()),
         ..Default::default()
     };
-    MeshFile {
-        topology: Topology {
-            primitives: vec![Primitive {
-                vertices: 0..positions.len(),
-                indices,
-                uvs: Some(uvs),
-                material: Some(0),
-            }],
-            materials: vec![material],
-        },
-        positions,
-        normals: None,
-        warnings: Vec::new(),
-    }
+    one_primitive(positions, uvs, indices, material)
 }
 
 /// A deterministic offset in [-amp, amp]^3 per (founder, vertex).
