@@ -11,10 +11,12 @@
 //! `file://`; with `--file-meshes` every GLB also gets a script wrapper
 //! (`viewer/meshes/ID.js`) that the page loads instead.
 //!
-//! A crowd pack (one GLB with morph targets, one node per individual) can
-//! be added later as another mesh source: each person's `"mesh"` in the
-//! page's data is what the loader (`viewer/src/meshes.js`) resolves, so a
-//! pack only needs a loader that picks the person's node and weights.
+//! A crowd pack (`pack/part-NNNNN.glb`: one shared mesh with morph
+//! targets, one node per individual) gets a crowd view: everyone drawn as
+//! instances with their own morph weights (`viewer/src/crowd.js`); a click
+//! shows the person's node evaluated from the part (`viewer/src/pack.js`).
+//! A part is read once for everyone in it, and `--file-meshes` wraps each
+//! part once (named by the first individual in it).
 
 mod serve;
 
@@ -176,6 +178,10 @@ pub fn write(out: &Path, spec: Option<&str>, file_meshes: bool) -> Result<Writte
         })
         .collect();
     let initial = all.iter().position(|t| *t == chart.followed).unwrap_or(0);
+    let crowd = manifest
+        .individuals
+        .iter()
+        .any(|e| e.mesh.as_deref().is_some_and(is_pack_part));
     let data = json!({
         "lineage": manifest.lineage,
         "genes": genes,
@@ -184,6 +190,7 @@ pub fn write(out: &Path, spec: Option<&str>, file_meshes: bool) -> Result<Writte
         "traits": trait_list,
         "initial": initial,
         "fileMeshes": file_meshes,
+        "crowd": crowd,
         "lazyLabels": manifest.individuals.len() > LABELS_IN_SVG,
     });
     let assets = out.join(VIEW_ASSETS);
@@ -216,13 +223,24 @@ pub fn write(out: &Path, spec: Option<&str>, file_meshes: bool) -> Result<Writte
     })
 }
 
-/// `viewer/meshes/ID.js`: `kindredMesh("ID", "<base64 GLB>")`.
+/// True for a mesh path that is a crowd pack's part (`pack/…`).
+fn is_pack_part(mesh: &str) -> bool {
+    mesh.starts_with("pack/")
+}
+
+/// `viewer/meshes/K.js`: `kindredMesh(K, "<base64 GLB>")`, K the index of
+/// the first individual whose mesh the GLB is (a pack part is everyone's
+/// in it: one wrapper per part).
 fn write_wrappers(out: &Path, manifest: &Manifest) -> Result<()> {
     let dir = out.join(VIEW_ASSETS).join("meshes");
     std::fs::create_dir_all(&dir).map_err(|e| Error::io("create", &dir, e))?;
+    let mut wrapped = std::collections::HashSet::new();
     for (k, e) in manifest.individuals.iter().enumerate() {
         // Not expressed (`[output] express`): no mesh to wrap.
         let Some(mesh) = &e.mesh else { continue };
+        if !wrapped.insert(mesh.as_str()) {
+            continue;
+        }
         let glb = out.join(mesh);
         let bytes = std::fs::read(&glb).map_err(|err| Error::io("read", &glb, err))?;
         let b64 = base64(&bytes);
@@ -247,12 +265,16 @@ fn html(manifest: &Manifest, svg: &str, data: &Value) -> String {
 <header><h1>kindred: {title}</h1>
 <label>gene <select id="trait"></select></label>
 <label><input type="checkbox" id="compare"> side by side (click a second individual)</label>
+<label id="crowd-label" hidden><input type="checkbox" id="crowd-toggle" checked> crowd</label>
 <span id="status"></span></header>
 <main>
 <section id="chart">{svg}</section>
-<section id="views">
+<section id="side">
+<div id="crowd" hidden><canvas></canvas><p><label><input type="checkbox" id="crowd-full"> every vertex</label> <span class="crowd-note"></span></p></div>
+<div id="views">
 <div class="view" id="view-a"><canvas></canvas><div class="info"></div></div>
 <div class="view" id="view-b" hidden><canvas></canvas><div class="info"></div></div>
+</div>
 </section>
 </main>
 <script id="kindred-data" type="application/json">{json}</script>

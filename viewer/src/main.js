@@ -1,9 +1,12 @@
 // kindred's web viewer: the pedigree chart (inline SVG written by kindred),
 // a gene picker that recolours it, and one or two three.js views of the
-// individuals clicked, with their genotype, origins and hidden alleles.
+// individuals clicked, with their genotype, origins and hidden alleles;
+// for a crowd pack, the whole crowd as instances (crowd.js).
 import * as THREE from 'three';
 import { GLTFLoader } from 'three/examples/jsm/loaders/GLTFLoader.js';
-import { meshBytes, loadZones } from './meshes.js';
+import { meshBytes, loadPart, loadZones } from './meshes.js';
+import { individual } from './pack.js';
+import { Crowd } from './crowd.js';
 
 const data = JSON.parse(document.getElementById('kindred-data').textContent);
 const people = data.people;
@@ -12,6 +15,10 @@ const svg = document.querySelector('#chart svg');
 const symbols = new Map();
 for (const g of svg.querySelectorAll('g.person')) symbols.set(g.dataset.id, g);
 const statusLine = document.getElementById('status');
+// A pack's part is one mesh for many people: the first of them names its
+// wrapper script (file://).
+const firstWith = new Map();
+people.forEach((p, i) => { if (p.mesh && !firstWith.has(p.mesh)) firstWith.set(p.mesh, i); });
 const CLASSES = { E: 'expresses', C: 'carrier', X: 'clear', U: 'unknown' };
 let currentTrait = data.traits[data.initial];
 
@@ -171,14 +178,23 @@ class View {
     this.root.dataset.loaded = '';
     this.info.replaceChildren(infoPanel(person));
     say(`loading ${person.id}`);
-    const bytes = await meshBytes(person, index, data.fileMeshes);
-    const gltf = await loader.parseAsync(bytes, '');
+    let model;
+    if (data.crowd) {
+      // A pack: the person's node evaluated from their part.
+      const part = await loadPart(person, firstWith.get(person.mesh), data.fileMeshes);
+      const node = part.nodeOf.get(person.id);
+      if (node === undefined) throw new Error(`${person.id} is not in ${person.mesh}`);
+      model = individual(part, node);
+    } else {
+      const bytes = await meshBytes(person, index, data.fileMeshes);
+      model = (await loader.parseAsync(bytes, '')).scene;
+    }
     if (token !== this.token) return;
     if (this.model) {
       this.scene.remove(this.model);
       this.model.traverse((o) => { if (o.geometry) o.geometry.dispose(); });
     }
-    this.model = gltf.scene;
+    this.model = model;
     this.model.rotation.y = this.angle;
     this.scene.add(this.model);
     this.person = person;
@@ -256,9 +272,101 @@ function pick(id) {
   for (const g of symbols.values()) g.classList.remove('selected', 'selected-b');
   symbols.get(selected[0]).classList.add('selected');
   if (selected[1]) symbols.get(selected[1]).classList.add('selected-b');
+  if (crowd) crowd.mark(index);
   view.show(index).catch((e) => {
     say(`${id}: ${e.message}`);
     view.root.dataset.error = e.message;
+  });
+}
+
+// ------------------------------------------------------------ crowd
+// A pack's people all at once: every part read, every person an instance.
+let crowd = null;
+let crowdLoading = null;
+const crowdRoot = document.getElementById('crowd');
+const crowdToggle = document.getElementById('crowd-toggle');
+const crowdFull = document.getElementById('crowd-full');
+const crowdNote = crowdRoot.querySelector('.crowd-note');
+function chartX(id) {
+  const g = symbols.get(id);
+  const m = g && /translate\(([-\d.]+),([-\d.]+)\)/.exec(g.getAttribute('transform'));
+  return m ? Number(m[1]) : 0;
+}
+
+async function loadCrowd() {
+  const t0 = performance.now();
+  const byPart = new Map();
+  people.forEach((p, i) => {
+    if (!p.mesh) return;
+    if (!byPart.has(p.mesh)) byPart.set(p.mesh, []);
+    byPart.get(p.mesh).push(i);
+  });
+  const parts = [];
+  let k = 0;
+  for (const [mesh, who] of byPart) {
+    say(`crowd: reading ${mesh} (${++k} of ${byPart.size})`);
+    const part = await loadPart(people[who[0]], who[0], data.fileMeshes);
+    parts.push({ part, people: who });
+  }
+  const c = new Crowd(crowdRoot);
+  c.onPick = (i) => pick(people[i].id);
+  crowdRoot.dataset.readMs = String(Math.round(performance.now() - t0));
+  await drawCrowd(c, () => c.build(parts, people, people.map((p) => chartX(p.id)), crowdFull.checked));
+  crowd = c;
+  if (selected[0]) c.mark(indexOf.get(selected[0]));
+  return c;
+}
+
+// Builds (or rebuilds) the crowd and draws it; the time until the GPU has
+// drawn the first frame is waited for with a fence, not a read-back, so
+// that the page stays responsive.
+async function drawCrowd(c, build) {
+  crowdRoot.dataset.ready = '';
+  say(`crowd: placing ${people.length} individuals`);
+  await new Promise((r) => requestAnimationFrame(r));
+  const t1 = performance.now();
+  build();
+  c.render();
+  const gl = c.renderer.getContext();
+  const fence = gl.fenceSync(gl.SYNC_GPU_COMMANDS_COMPLETE, 0);
+  gl.flush();
+  while (gl.getSyncParameter(fence, gl.SYNC_STATUS) !== gl.SIGNALED) {
+    await new Promise((r) => setTimeout(r, 20));
+  }
+  gl.deleteSync(fence);
+  const t2 = performance.now();
+  crowdRoot.dataset.instances = String(c.count);
+  crowdRoot.dataset.meshes = String(c.meshes.length);
+  crowdRoot.dataset.vertices = String(c.vertices);
+  crowdRoot.dataset.drawMs = String(Math.round(t2 - t1));
+  crowdRoot.dataset.ready = 'true';
+  const detail = c.coarse ? `coarse meshes (${c.vertices} vertices each) for a crowd this big` : `${c.vertices} vertices each`;
+  crowdNote.textContent = `${c.count} individuals in ${c.meshes.length} instanced meshes, ${detail}; ` +
+    'drag to turn, right-drag to move, wheel to zoom, click one to see it';
+  say(`crowd of ${c.count} drawn in ${Math.round(t2 - t1)} ms`);
+}
+
+function showCrowd(on) {
+  crowdRoot.hidden = !on;
+  if (!on) return;
+  if (crowd) { crowd.render(); return; }
+  if (!crowdLoading) {
+    crowdLoading = loadCrowd().catch((e) => {
+      crowdLoading = null;
+      crowdRoot.dataset.error = e.message;
+      crowdNote.textContent = `crowd: ${e.message}`;
+      say(`crowd: ${e.message}`);
+    });
+  }
+}
+
+if (data.crowd) {
+  document.getElementById('crowd-label').hidden = false;
+  crowdToggle.addEventListener('change', () => showCrowd(crowdToggle.checked));
+  crowdFull.addEventListener('change', () => {
+    if (!crowd) return;
+    drawCrowd(crowd, () => crowd.build(crowd.parts, crowd.people, crowd.xs, crowdFull.checked))
+      .catch((e) => { crowdNote.textContent = `crowd: ${e.message}`; });
   });
 }
 
@@ -266,7 +374,10 @@ svg.addEventListener('click', (e) => {
   const g = e.target.closest('g.person');
   if (g) pick(g.dataset.id);
 });
-window.addEventListener('resize', () => views.forEach((v) => v.model && v.render()));
+window.addEventListener('resize', () => {
+  views.forEach((v) => v.model && v.render());
+  if (crowd && !crowdRoot.hidden) crowd.render();
+});
 
 // ------------------------------------------------------------ lazy labels
 // A crowd's chart comes without names and numbers (thousands of SVG texts
@@ -310,6 +421,67 @@ if (data.lazyLabels) {
   });
   label();
 }
+// Test hooks; `crowd` only for packs.
 window.kindredViewer = { pick, applyTrait, data };
+if (data.crowd) {
+  const person = (id) => {
+    const i = indexOf.get(id);
+    if (i === undefined) throw new Error(`no individual ${id}`);
+    return i;
+  };
+  window.kindredViewer.crowd = {
+    get instances() { return crowd ? crowd.count : null; },
+    get view() { return crowd; },
+    // The weights given to setMorphAt, read back from the instanced mesh.
+    weights: (id) => crowd.weightsOf(person(id)),
+    // The node's weights as the pack has them (dense).
+    nodeWeights: async (id) => {
+      const p = people[person(id)];
+      const part = await loadPart(p, firstWith.get(p.mesh), data.fileMeshes);
+      const n = part.nodes[part.nodeOf.get(id)];
+      const w = new Array(part.targetCount).fill(0);
+      n.targets.forEach((t, a) => { w[t] = n.weights[a]; });
+      return w;
+    },
+    // Positions of all primitives in one array: evaluated on the CPU
+    // (the individual view's mesh) and as the crowd's shader reads them.
+    evaluated: async (id) => {
+      const p = people[person(id)];
+      const part = await loadPart(p, firstWith.get(p.mesh), data.fileMeshes);
+      return individualPositions(individual(part, part.nodeOf.get(id)));
+    },
+    emulated: (id) => crowd.emulate(person(id)),
+    // The crowd's picture of `id` against CPU-evaluated meshes of `ids`.
+    check: async (id, ids) => {
+      const objects = [];
+      for (const other of ids) {
+        const p = people[person(other)];
+        const part = await loadPart(p, firstWith.get(p.mesh), data.fileMeshes);
+        objects.push(individual(part, part.nodeOf.get(other)));
+      }
+      return crowd.check(person(id), objects);
+    },
+    // One frame of the crowd drawn and waited for: milliseconds.
+    frame: () => {
+      const t = performance.now();
+      crowd.render();
+      crowd.renderer.getContext().readPixels(0, 0, 1, 1, 0x1908, 0x1401, new Uint8Array(4));
+      return performance.now() - t;
+    },
+    // Client coordinates of `id`'s instance's chest on the crowd canvas.
+    screen: (id) => crowd.screenOf(person(id)),
+  };
+}
+
+function individualPositions(group) {
+  const out = [];
+  group.traverse((o) => {
+    if (!o.isMesh) return;
+    for (const x of o.geometry.attributes.position.array) out.push(x);
+  });
+  return out;
+}
+
 document.body.dataset.ready = 'true';
 say(`${people.length} individuals; click one to see it`);
+if (data.crowd && crowdToggle.checked) showCrowd(true);

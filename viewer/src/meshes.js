@@ -2,19 +2,25 @@
 // GLB named by the person's "mesh" (only when clicked). From file://,
 // browsers refuse fetch, so `kindred view --file-meshes` writes one script
 // per GLB (viewer/meshes/INDEX.js calling kindredMesh(INDEX, base64)).
-// A crowd pack (one GLB, one node per individual with morph weights) would
-// be one more source here: load the pack once, pick the person's node.
+// A crowd pack's part (one GLB for up to 50,000 people) is read once
+// (loadPart) and shared by everyone in it; its wrapper script is named by
+// the first person whose mesh it is.
+import { readPart } from './pack.js';
 
 const pending = new Map();
 
 window.kindredMesh = (index, b64) => {
-  const done = pending.get(index);
-  if (!done) return;
+  const waiting = pending.get(index);
+  if (!waiting) return;
   pending.delete(index);
-  const bin = atob(b64);
-  const bytes = new Uint8Array(bin.length);
-  for (let i = 0; i < bin.length; i++) bytes[i] = bin.charCodeAt(i);
-  done.resolve(bytes.buffer);
+  let bytes;
+  if (Uint8Array.fromBase64) bytes = Uint8Array.fromBase64(b64);
+  else {
+    const bin = atob(b64);
+    bytes = new Uint8Array(bin.length);
+    for (let i = 0; i < bin.length; i++) bytes[i] = bin.charCodeAt(i);
+  }
+  for (const w of waiting) w.resolve(bytes.buffer);
 };
 
 export function meshBytes(person, index, fileMeshes) {
@@ -34,17 +40,34 @@ export function meshBytes(person, index, fileMeshes) {
       'or write it with `kindred view OUT --file-meshes`'));
   }
   return new Promise((resolve, reject) => {
-    pending.set(index, { resolve, reject });
+    if (pending.has(index)) {
+      pending.get(index).push({ resolve, reject });
+      return;
+    }
+    pending.set(index, [{ resolve, reject }]);
     const s = document.createElement('script');
     s.src = `viewer/meshes/${index}.js`;
     s.onload = () => s.remove();
     s.onerror = () => {
+      const waiting = pending.get(index) || [];
       pending.delete(index);
       s.remove();
-      reject(new Error(`cannot load viewer/meshes/${index}.js`));
+      for (const w of waiting) w.reject(new Error(`cannot load viewer/meshes/${index}.js`));
     };
     document.head.append(s);
   });
+}
+
+const parts = new Map();
+// A pack part, read (pack.js readPart) once per path. `index`: the first
+// person whose mesh the part is (its wrapper's name).
+export function loadPart(person, index, fileMeshes) {
+  if (!parts.has(person.mesh)) {
+    const part = meshBytes(person, index, fileMeshes).then(readPart);
+    part.catch(() => parts.delete(person.mesh));
+    parts.set(person.mesh, part);
+  }
+  return parts.get(person.mesh);
 }
 
 let zones = null;

@@ -1,0 +1,577 @@
+// The crowd view of a pack: everyone drawn at once as instances of the
+// part's shared mesh. One THREE.InstancedMesh per part x colour class x
+// primitive (split in chunks of CHUNK instances: the per-instance weight
+// texture has one row per instance); each instance's morph weights are set
+// with InstancedMesh.setMorphAt (three's per-instance weight texture).
+//
+// three's own instanced morphs loop over every target for every vertex,
+// and keep every target as a dense layer of a texture: a generated pack
+// has 1,316 targets (of which an individual uses ~40), which would take
+// 600 MB and 1,316 texture reads per vertex and instance. So the standard
+// material's vertex shader is patched (onBeforeCompile) to read, per
+// instance, the list of its targets with non-zero weight (crowdActive),
+// take each weight from three's weight texture, and add the target's delta
+// from the pack's sparse targets (pack.js textures(): a delta is found
+// through the vertex's entry in the target's zone list).
+import * as THREE from 'three';
+import { OrbitControls } from 'three/examples/jsm/controls/OrbitControls.js';
+import { ROW, textures } from './pack.js';
+
+export const CHUNK = 4096;
+// Vertices drawn per frame above which big crowds get coarse meshes.
+export const BUDGET = 2500000;
+// Primitives this small (the eyes) keep all their vertices.
+const SMALL = 1000;
+
+const DECLARATIONS = /* glsl */`
+#define CROWD_ROW ${ROW}
+uniform sampler2D crowdWeights;
+uniform sampler2D crowdActive;
+uniform sampler2D crowdMeta;
+uniform sampler2D crowdLut;
+uniform sampler2D crowdValues;
+uniform int crowdK;
+uniform int crowdGroups;
+attribute float crowdVertex;
+vec4 crowdFetch( sampler2D s, int i ) {
+	return texelFetch( s, ivec2( i % CROWD_ROW, i / CROWD_ROW ), 0 );
+}
+// The vertex's entry in a target's values: its own index for a dense
+// target, its entry in the target's zone list for a sparse one.
+int crowdEntry( int vertex, int group ) {
+	if ( group == -1 ) return vertex;
+	if ( group < 0 ) return -1;
+	return int( crowdFetch( crowdLut, vertex * crowdGroups + group ).r );
+}
+`;
+
+// Base + sum over the instance's targets of weight x delta.
+const SUM = /* glsl */`
+int crowdId = int( crowdVertex + 0.5 );
+vec3 crowdPosition = vec3( 0.0 );
+vec3 crowdNormal = vec3( 0.0 );
+for ( int k = 0; k < crowdK; k ++ ) {
+	float target = texelFetch( crowdActive, ivec2( k, gl_InstanceID ), 0 ).r;
+	if ( target < 0.0 ) break;
+	int t = int( target + 0.5 );
+	float w = texelFetch( crowdWeights, ivec2( t + 1, gl_InstanceID ), 0 ).r;
+	vec4 m = crowdFetch( crowdMeta, t );
+	int pg = int( m.x );
+	int ng = int( m.z );
+	int p = crowdEntry( crowdId, pg );
+	int n = ng == pg ? p : crowdEntry( crowdId, ng );
+	if ( p >= 0 ) crowdPosition += w * crowdFetch( crowdValues, int( m.y ) + p ).xyz;
+	if ( n >= 0 ) crowdNormal += w * crowdFetch( crowdValues, int( m.w ) + n ).xyz;
+}
+`;
+
+function crowdMaterial(base, uniforms) {
+  const m = base.clone();
+  m.onBeforeCompile = (shader) => {
+    Object.assign(shader.uniforms, uniforms);
+    shader.vertexShader = shader.vertexShader
+      .replace('#include <common>', `#include <common>\n${DECLARATIONS}`)
+      .replace('#include <morphinstance_vertex>', SUM)
+      .replace('#include <morphnormal_vertex>', 'objectNormal += crowdNormal;')
+      .replace('#include <morphtarget_vertex>', 'transformed += crowdPosition;');
+  };
+  m.customProgramCacheKey = () => 'kindred-crowd';
+  return m;
+}
+
+function activeTexture(nodes, list) {
+  let k = 1;
+  for (const i of list) k = Math.max(k, nodes[i].targets.length);
+  const data = new Float32Array(k * list.length).fill(-1);
+  list.forEach((i, row) => data.set(nodes[i].targets, row * k));
+  const t = new THREE.DataTexture(data, k, list.length, THREE.RedFormat, THREE.FloatType);
+  t.minFilter = THREE.NearestFilter;
+  t.magFilter = THREE.NearestFilter;
+  t.needsUpdate = true;
+  return { texture: t, k };
+}
+
+// The crowd's mesh of a primitive: its index, positions and normals, and
+// each vertex's index in the pack's mesh (`crowdVertex`, which the shader
+// looks the targets up by). `target`: about how many vertices to keep;
+// fewer than the primitive has makes a coarse mesh for big crowds: the
+// vertices are clustered on a grid, each cluster kept as the one of its
+// vertices nearest to its mean (so the targets apply to it unchanged), and
+// the triangles that do not collapse are kept.
+export function crowdGeometry(base, target = Infinity) {
+  const V = base.attributes.position.count;
+  const g = new THREE.BufferGeometry();
+  if (target >= V * 0.75) {
+    g.setIndex(base.index);
+    g.setAttribute('position', base.attributes.position);
+    g.setAttribute('normal', base.attributes.normal);
+    g.setAttribute('crowdVertex', new THREE.BufferAttribute(Float32Array.from({ length: V }, (_, i) => i), 1));
+    g.userData.vertices = V;
+    return g;
+  }
+  const pos = base.attributes.position.array;
+  const nor = base.attributes.normal.array;
+  base.computeBoundingBox();
+  const lo = base.boundingBox.min;
+  const cells = (size) => {
+    const key = new Float64Array(V);
+    for (let v = 0; v < V; v++) {
+      const x = Math.floor((pos[v * 3] - lo.x) / size);
+      const y = Math.floor((pos[v * 3 + 1] - lo.y) / size);
+      const z = Math.floor((pos[v * 3 + 2] - lo.z) / size);
+      key[v] = (x * 131072 + y) * 131072 + z;
+    }
+    return key;
+  };
+  const occupied = (key) => new Set(key).size;
+  // The cell size that keeps about `target` vertices (halving on a log scale).
+  let big = base.boundingBox.getSize(new THREE.Vector3()).length();
+  let small = big / 1e5;
+  for (let i = 0; i < 24; i++) {
+    const mid = Math.sqrt(small * big);
+    if (occupied(cells(mid)) > target) small = mid; else big = mid;
+  }
+  const key = cells(big);
+  const members = new Map();
+  for (let v = 0; v < V; v++) {
+    if (!members.has(key[v])) members.set(key[v], []);
+    members.get(key[v]).push(v);
+  }
+  const rep = new Int32Array(V);
+  const kept = [];
+  for (const list of members.values()) {
+    let mx = 0; let my = 0; let mz = 0;
+    for (const v of list) { mx += pos[v * 3]; my += pos[v * 3 + 1]; mz += pos[v * 3 + 2]; }
+    mx /= list.length; my /= list.length; mz /= list.length;
+    let best = list[0];
+    let bestD = Infinity;
+    for (const v of list) {
+      const d = (pos[v * 3] - mx) ** 2 + (pos[v * 3 + 1] - my) ** 2 + (pos[v * 3 + 2] - mz) ** 2;
+      if (d < bestD) { bestD = d; best = v; }
+    }
+    kept.push(best);
+    for (const v of list) rep[v] = best;
+  }
+  kept.sort((a, b) => a - b);
+  const local = new Map(kept.map((v, i) => [v, i]));
+  const index = base.index.array;
+  const triangles = [];
+  const seen = new Set();
+  for (let t = 0; t < index.length; t += 3) {
+    const a = local.get(rep[index[t]]);
+    const b = local.get(rep[index[t + 1]]);
+    const c = local.get(rep[index[t + 2]]);
+    if (a === b || b === c || a === c) continue;
+    const k = [a, b, c].sort((x, y) => x - y).join(',');
+    if (seen.has(k)) continue;
+    seen.add(k);
+    triangles.push(a, b, c);
+  }
+  const p = new Float32Array(kept.length * 3);
+  const n = new Float32Array(kept.length * 3);
+  kept.forEach((v, i) => {
+    p.set(pos.subarray(v * 3, v * 3 + 3), i * 3);
+    n.set(nor.subarray(v * 3, v * 3 + 3), i * 3);
+  });
+  g.setIndex(triangles);
+  g.setAttribute('position', new THREE.BufferAttribute(p, 3));
+  g.setAttribute('normal', new THREE.BufferAttribute(n, 3));
+  g.setAttribute('crowdVertex', new THREE.BufferAttribute(Float32Array.from(kept), 1));
+  g.userData.vertices = kept.length;
+  return g;
+}
+
+// Everyone's place: a grid in family order, founders at the back. Each
+// generation starts a new row; in a generation, people keep the chart's
+// left-to-right order (`xs`).
+export function layout(people, xs, size) {
+  const n = people.length;
+  const columns = Math.max(4, Math.ceil(Math.sqrt(n)));
+  const order = people.map((p, i) => i)
+    .sort((a, b) => people[a].generation - people[b].generation || xs[a] - xs[b] || a - b);
+  const cell = [];
+  let row = 0;
+  let col = 0;
+  let gen = people.length ? people[order[0]].generation : 0;
+  for (const i of order) {
+    if (people[i].generation !== gen || col === columns) {
+      row += people[i].generation !== gen ? 1.5 : 1;
+      col = 0;
+      gen = people[i].generation;
+    }
+    cell[i] = [col, row];
+    col++;
+  }
+  const dx = size.x * 1.15;
+  const dz = size.y * 0.75;
+  return cell.map(([c, r]) => new THREE.Vector3((c - (columns - 1) / 2) * dx, 0, (r - row) * dz));
+}
+
+export class Crowd {
+  constructor(root) {
+    this.root = root;
+    this.canvas = root.querySelector('canvas');
+    this.renderer = new THREE.WebGLRenderer({ canvas: this.canvas, antialias: true, preserveDrawingBuffer: true });
+    this.renderer.setPixelRatio(1);
+    this.renderer.setClearColor(0xeeeeea, 1);
+    this.scene = new THREE.Scene();
+    this.scene.add(new THREE.HemisphereLight(0xffffff, 0x555560, 2.2));
+    const sun = new THREE.DirectionalLight(0xffffff, 2.0);
+    sun.position.set(1, 2, 3);
+    this.scene.add(sun);
+    this.camera = new THREE.PerspectiveCamera(30, 1, 0.01, 1000);
+    this.controls = new OrbitControls(this.camera, this.canvas);
+    this.controls.addEventListener('change', () => this.render());
+    this.meshes = [];
+    this.where = [];
+    this.offsets = [];
+    this.count = 0;
+    this.marker = null;
+    this.onPick = null;
+    let down = null;
+    this.canvas.addEventListener('pointerdown', (e) => { down = [e.clientX, e.clientY]; });
+    this.canvas.addEventListener('pointerup', (e) => {
+      if (!down || Math.hypot(e.clientX - down[0], e.clientY - down[1]) > 4) return;
+      down = null;
+      const i = this.pickAt(e.clientX, e.clientY);
+      if (i !== null && this.onPick) this.onPick(i);
+    });
+  }
+
+  // parts: [{ part, people: [person index, ...] }]; people: everyone;
+  // xs: the chart's x of each person; full: every vertex whatever the
+  // crowd's size (else coarse meshes above BUDGET vertices).
+  build(parts, people, xs, full = false) {
+    this.clear();
+    this.parts = parts;
+    this.people = people;
+    this.xs = xs;
+    const first = parts[0].part;
+    this.box = new THREE.Box3();
+    for (const g of first.geometries) {
+      g.computeBoundingBox();
+      this.box.union(g.boundingBox);
+    }
+    this.size = this.box.getSize(new THREE.Vector3());
+    this.offsets = layout(people, xs, this.size);
+    const n = parts.reduce((a, p) => a + p.people.length, 0);
+    const total = first.geometries.reduce((a, g) => a + g.attributes.position.count, 0);
+    this.coarse = !full && n * total > BUDGET;
+    const perPerson = Math.max(300, Math.floor(BUDGET / Math.max(1, n)));
+    this.vertices = 0;
+    const matrix = new THREE.Matrix4();
+    const influences = { morphTargetInfluences: null };
+    for (const { part, people: who } of parts) {
+      const T = part.targetCount;
+      if (T + 1 > this.renderer.capabilities.maxTextureSize) {
+        throw new Error(`a pack of ${T} targets: more than this browser's texture width`);
+      }
+      const key = this.coarse ? `coarse${perPerson}` : 'full';
+      part.crowdGeometries = part.crowdGeometries || {};
+      if (!part.crowdGeometries[key]) {
+        part.crowdGeometries[key] = part.geometries.map((g) => {
+          const v = g.attributes.position.count;
+          return crowdGeometry(g, this.coarse && v > SMALL ? perPerson : Infinity);
+        });
+      }
+      const geometries = part.crowdGeometries[key];
+      if (part === first) this.vertices = geometries.reduce((a, g) => a + g.userData.vertices, 0);
+      const weights = new Float32Array(T);
+      influences.morphTargetInfluences = weights;
+      // The part's people by colour class, in chunks.
+      const byClass = new Map();
+      for (const person of who) {
+        const node = part.nodeOf.get(people[person].id);
+        if (node === undefined) continue;
+        const c = part.nodes[node].colourClass;
+        if (!byClass.has(c)) byClass.set(c, []);
+        byClass.get(c).push([person, node]);
+      }
+      const tex = part.primitives.map(textures);
+      for (const [c, members] of byClass) {
+        for (let s = 0; s < members.length; s += CHUNK) {
+          const chunk = members.slice(s, s + CHUNK);
+          const active = activeTexture(part.nodes, chunk.map(([, node]) => node));
+          const im0 = new THREE.InstancedMesh(geometries[0], null, chunk.length);
+          chunk.forEach(([person, node], i) => {
+            const nd = part.nodes[node];
+            weights.fill(0);
+            nd.targets.forEach((t, a) => { weights[t] = nd.weights[a]; });
+            im0.setMorphAt(i, influences);
+            const o = this.offsets[person];
+            im0.setMatrixAt(i, matrix.makeTranslation(o.x, o.y, o.z));
+          });
+          // One weight texture and instance matrices for all the primitives.
+          const weightTexture = im0.morphTexture;
+          weightTexture.needsUpdate = true;
+          const at = this.meshes.length;
+          geometries.forEach((geometry, k) => {
+            const im = k === 0 ? im0 : new THREE.InstancedMesh(geometry, null, chunk.length);
+            if (k > 0) {
+              im.instanceMatrix.copy(im0.instanceMatrix);
+              im.morphTexture = weightTexture;
+            }
+            im.instanceMatrix.needsUpdate = true;
+            const uniforms = {
+              crowdWeights: { value: weightTexture },
+              crowdActive: { value: active.texture },
+              crowdK: { value: active.k },
+              crowdMeta: { value: tex[k].meta },
+              crowdLut: { value: tex[k].lut },
+              crowdValues: { value: tex[k].values },
+              crowdGroups: { value: tex[k].groups },
+            };
+            im.material = crowdMaterial(part.classes[c][k].material, uniforms);
+            im.material.userData.crowd = uniforms;
+            // Morphs move vertices outside the base mesh's bounds.
+            im.frustumCulled = false;
+            im.userData = { part, primitive: k, own: [weightTexture, active.texture] };
+            this.scene.add(im);
+            this.meshes.push(im);
+          });
+          chunk.forEach(([person], i) => { this.where[person] = { mesh: at, instance: i }; });
+          this.count += chunk.length;
+        }
+      }
+    }
+    if (!this.marker) {
+      const cone = new THREE.ConeGeometry(this.size.x * 0.1, this.size.y * 0.15, 16);
+      cone.rotateX(Math.PI);
+      this.marker = new THREE.Mesh(cone, new THREE.MeshBasicMaterial({ color: 0xe01010 }));
+      this.marker.visible = false;
+      this.scene.add(this.marker);
+      this.frameAll();
+    }
+  }
+
+  // Removes the instanced meshes (a rebuild at another detail).
+  clear() {
+    for (const im of this.meshes) {
+      this.scene.remove(im);
+      im.material.dispose();
+      if (im.userData.primitive === 0) for (const t of im.userData.own) t.dispose();
+      im.dispose();
+    }
+    this.meshes = [];
+    this.where = [];
+    this.count = 0;
+  }
+
+  // The camera in front of the crowd, a little above, as near as it can be
+  // with everyone in view.
+  frameAll() {
+    const all = new THREE.Box3();
+    for (const o of this.offsets) {
+      if (!o) continue;
+      all.expandByPoint(o.clone().add(this.box.min));
+      all.expandByPoint(o.clone().add(this.box.max));
+    }
+    this.resize();
+    const centre = all.getCenter(new THREE.Vector3());
+    const up = Math.PI / 7;
+    const back = new THREE.Vector3(0, Math.sin(up), Math.cos(up));
+    const right = new THREE.Vector3(1, 0, 0);
+    const top = new THREE.Vector3().crossVectors(back, right);
+    const tanV = Math.tan((this.camera.fov * Math.PI) / 360);
+    const tanH = tanV * this.camera.aspect;
+    let dist = 0;
+    for (let k = 0; k < 8; k++) {
+      const c = new THREE.Vector3(k & 1 ? all.max.x : all.min.x, k & 2 ? all.max.y : all.min.y,
+        k & 4 ? all.max.z : all.min.z).sub(centre);
+      const a = c.dot(back);
+      dist = Math.max(dist, a + Math.abs(c.dot(right)) / tanH, a + Math.abs(c.dot(top)) / tanV);
+    }
+    dist *= 1.05;
+    this.camera.position.copy(centre).addScaledVector(back, dist);
+    this.camera.near = dist / 1000;
+    this.camera.far = dist * 10;
+    this.camera.updateProjectionMatrix();
+    this.controls.target.copy(centre);
+    this.controls.update();
+  }
+
+  resize() {
+    const w = this.canvas.clientWidth || 600;
+    const h = this.canvas.clientHeight || 400;
+    this.renderer.setSize(w, h, false);
+    this.camera.aspect = w / h;
+    this.camera.updateProjectionMatrix();
+  }
+
+  render() {
+    this.resize();
+    this.renderer.render(this.scene, this.camera);
+  }
+
+  // The person whose instance is nearest along the ray through a client
+  // point (their base mesh's box), or null.
+  pickAt(x, y) {
+    const r = this.canvas.getBoundingClientRect();
+    const ndc = new THREE.Vector2(((x - r.left) / r.width) * 2 - 1, -((y - r.top) / r.height) * 2 + 1);
+    const ray = new THREE.Raycaster();
+    ray.setFromCamera(ndc, this.camera);
+    const box = new THREE.Box3();
+    const hit = new THREE.Vector3();
+    let best = null;
+    let bestD = Infinity;
+    this.offsets.forEach((o, i) => {
+      if (!o || !this.where[i]) return;
+      box.min.copy(this.box.min).add(o);
+      box.max.copy(this.box.max).add(o);
+      if (ray.ray.intersectBox(box, hit)) {
+        const d = hit.distanceTo(ray.ray.origin);
+        if (d < bestD) { bestD = d; best = i; }
+      }
+    });
+    return best;
+  }
+
+  // Client coordinates of person `i`'s chest on the canvas.
+  screenOf(i) {
+    const o = this.offsets[i];
+    const p = new THREE.Vector3(o.x + (this.box.min.x + this.box.max.x) / 2,
+      this.box.min.y + this.size.y * 0.7, o.z).project(this.camera);
+    const r = this.canvas.getBoundingClientRect();
+    return { x: r.left + (p.x + 1) / 2 * r.width, y: r.top + (1 - p.y) / 2 * r.height };
+  }
+
+  // Points at person `i` in the crowd.
+  mark(i) {
+    const o = this.offsets[i];
+    if (!this.marker || !o || !this.where[i]) return;
+    this.marker.position.set(o.x + (this.box.min.x + this.box.max.x) / 2, this.box.max.y + this.size.y * 0.1, o.z);
+    this.marker.visible = true;
+    this.render();
+  }
+
+  // Test hooks: the weights given to setMorphAt for person `i`, read back
+  // from the instanced mesh (InstancedMesh.getMorphAt), and its targets
+  // with non-zero weight as the shader reads them.
+  weightsOf(i) {
+    const w = this.where[i];
+    if (!w) return null;
+    const im = this.meshes[w.mesh];
+    const out = { morphTargetInfluences: new Array(im.userData.part.targetCount).fill(0) };
+    im.getMorphAt(w.instance, out);
+    return out.morphTargetInfluences;
+  }
+
+  // Test hook: person `i`'s crowd vertices, computed on the CPU exactly as
+  // the patched shader reads its textures: { ids (the vertices' indices in
+  // the pack's mesh, all primitives in a row), positions (xyz per id) }.
+  emulate(i) {
+    const w = this.where[i];
+    if (!w) return null;
+    const part = this.meshes[w.mesh].userData.part;
+    const row = w.instance;
+    const ids = [];
+    const out = [];
+    let start = 0;
+    part.geometries.forEach((full, k) => {
+      const im = this.meshes[w.mesh + k];
+      const geometry = im.geometry;
+      const u = im.material.userData.crowd;
+      const texel = (tex, at, c) => {
+        const x = at % ROW;
+        const y = Math.floor(at / ROW);
+        const d = tex.image.data;
+        const s = (y * tex.image.width + x) * c;
+        return c === 1 ? [d[s]] : [d[s], d[s + 1], d[s + 2], d[s + 3]];
+      };
+      const weights = u.crowdWeights.value.image;
+      const active = u.crowdActive.value.image;
+      const base = geometry.attributes.position.array;
+      const vertex = geometry.attributes.crowdVertex.array;
+      const G = u.crowdGroups.value;
+      const entry = (g, v) => (g === -1 ? v : g < 0 ? -1 : texel(u.crowdLut.value, v * G + g, 1)[0]);
+      for (let j = 0; j < geometry.attributes.position.count; j++) {
+        const v = Math.round(vertex[j]);
+        const p = [base[j * 3], base[j * 3 + 1], base[j * 3 + 2]];
+        for (let a = 0; a < u.crowdK.value; a++) {
+          const t = active.data[row * active.width + a];
+          if (t < 0) break;
+          const wt = weights.data[row * weights.width + t + 1];
+          const m = texel(u.crowdMeta.value, t, 4);
+          const e = entry(m[0], v);
+          if (e < 0) continue;
+          const d = texel(u.crowdValues.value, m[1] + e, 4);
+          p[0] += wt * d[0]; p[1] += wt * d[1]; p[2] += wt * d[2];
+        }
+        ids.push(start + v);
+        out.push(p[0], p[1], p[2]);
+      }
+      start += full.attributes.position.count;
+    });
+    return { ids, positions: out };
+  }
+
+  // Test hook: person `i` drawn by the crowd's shader (the other instances
+  // hidden) and, with the same camera and lights, the CPU-evaluated meshes
+  // `objects` (THREE.Group each, placed where `i` stands); returns the
+  // mean pixel difference of each against the crowd's picture, and how
+  // many pixels the crowd's picture covers.
+  check(i, objects) {
+    const w = this.where[i];
+    const o = this.offsets[i];
+    const own = new Set(this.meshes.slice(w.mesh, w.mesh + this.meshes[w.mesh].userData.part.geometries.length));
+    const saved = this.camera.clone();
+    const target = this.controls.target.clone();
+    const hidden = new THREE.Matrix4().makeScale(0, 0, 0);
+    const keep = new THREE.Matrix4();
+    const matrices = [];
+    for (const im of this.meshes) {
+      im.visible = own.has(im);
+      if (!im.visible) continue;
+      matrices.push(im.instanceMatrix.array.slice());
+      im.getMatrixAt(w.instance, keep);
+      for (let k = 0; k < im.count; k++) im.setMatrixAt(k, k === w.instance ? keep : hidden);
+      im.instanceMatrix.needsUpdate = true;
+    }
+    const marked = this.marker.visible;
+    this.marker.visible = false;
+    // Head and shoulders, as the individual view frames them.
+    const h = this.size.y * 0.2;
+    const look = new THREE.Vector3(o.x + (this.box.min.x + this.box.max.x) / 2, this.box.max.y - h * 0.5, o.z);
+    const dist = h / Math.tan((this.camera.fov * Math.PI) / 360) * 1.4;
+    this.camera.position.set(look.x, look.y, look.z + dist + this.size.z);
+    this.camera.lookAt(look);
+    this.resize();
+    const pixels = (scene) => {
+      this.renderer.render(scene, this.camera);
+      const c = document.createElement('canvas');
+      c.width = this.canvas.width; c.height = this.canvas.height;
+      const g = c.getContext('2d');
+      g.drawImage(this.canvas, 0, 0);
+      return g.getImageData(0, 0, c.width, c.height).data;
+    };
+    const crowd = pixels(this.scene);
+    let painted = 0;
+    for (let p = 0; p < crowd.length; p += 4) {
+      if (Math.abs(crowd[p] - 0xee) + Math.abs(crowd[p + 1] - 0xee) + Math.abs(crowd[p + 2] - 0xea) > 24) painted++;
+    }
+    const differences = objects.map((object) => {
+      const scene = new THREE.Scene();
+      for (const l of this.scene.children) if (l.isLight) scene.add(l.clone());
+      object.position.copy(o);
+      scene.add(object);
+      const d = pixels(scene);
+      let sum = 0;
+      for (let p = 0; p < d.length; p++) if (p % 4 !== 3) sum += Math.abs(d[p] - crowd[p]);
+      return sum / (d.length * 0.75);
+    });
+    let at = 0;
+    for (const im of this.meshes) {
+      if (im.visible) {
+        im.instanceMatrix.array.set(matrices[at++]);
+        im.instanceMatrix.needsUpdate = true;
+      }
+      im.visible = true;
+    }
+    this.marker.visible = marked;
+    this.camera.copy(saved);
+    this.controls.target.copy(target);
+    this.controls.update();
+    this.render();
+    return { painted, total: crowd.length / 4, differences };
+  }
+}
