@@ -161,6 +161,31 @@ test('the crowd\'s shader draws each instance as its evaluated mesh', async () =
   await page.close();
 });
 
+test('a crowd over the vertex budget is drawn with coarse meshes whose vertices keep their exact morphs', async () => {
+  const { page, errors } = await openPage(browser, pathToFileURL(path.join(pack, 'index.html')).href);
+  await crowdReady(page);
+  assert.equal(await page.evaluate(() => window.kindredViewer.crowd.coarse), false, 'case1 is drawn in full');
+  // A budget of 1,000 vertices for the 19: coarse meshes.
+  await page.evaluate(() => window.kindredViewer.crowd.rebuild(1000));
+  await crowdReady(page);
+  assert.equal(await page.evaluate(() => window.kindredViewer.crowd.coarse), true);
+  assert.equal(await page.evaluate(() => window.kindredViewer.crowd.instances), manifest.individuals.length);
+  const vertices = await page.$eval('#crowd', (el) => Number(el.dataset.vertices));
+  assert.ok(vertices > 200 && vertices < 1000, `coarse: ${vertices} vertices a person`);
+  const stats = await canvasStats(page, '#crowd canvas');
+  assert.ok(stats.painted > stats.total * 0.05, `the coarse crowd is drawn: ${stats.painted}/${stats.total}`);
+  let worst = 0;
+  for (const e of manifest.individuals) {
+    const want = glbPositions(path.join(glbs, 'individuals', `${e.id}.glb`));
+    const shader = await page.evaluate((id) => window.kindredViewer.crowd.emulated(id), e.id);
+    assert.equal(shader.ids.length, vertices);
+    worst = Math.max(worst, maxError(shader.positions, shader.ids.flatMap((v) => want.slice(3 * v, 3 * v + 3))) / diagonal(want));
+  }
+  assert.ok(worst <= 1e-5, `coarse vertices: ${worst}`);
+  assert.deepEqual(errors, []);
+  await page.close();
+});
+
 test('served pack page: clicking on the chart or on an instance shows that individual alone', async () => {
   const server = await serve(pack);
   try {

@@ -15,53 +15,54 @@
 // through the vertex's entry in the target's zone list).
 import * as THREE from 'three';
 import { OrbitControls } from 'three/examples/jsm/controls/OrbitControls.js';
-import { ROW, textures } from './pack.js';
+import { ROW, floatTexture, textures } from './pack.js';
 
 export const CHUNK = 4096;
 // Vertices drawn per frame above which big crowds get coarse meshes.
 export const BUDGET = 2500000;
-// Primitives this small (the eyes) keep all their vertices.
+// Primitives this small (the eyes) are left out of coarse crowds: behind a
+// coarse face they would show through.
 const SMALL = 1000;
 
 const DECLARATIONS = /* glsl */`
 #define CROWD_ROW ${ROW}
 uniform sampler2D crowdWeights;
-uniform sampler2D crowdActive;
-uniform sampler2D crowdMeta;
-uniform sampler2D crowdLut;
+uniform sampler2D crowdTable;
+uniform sampler2D crowdEntries;
+uniform sampler2D crowdZones;
 uniform sampler2D crowdValues;
-uniform int crowdK;
-uniform int crowdGroups;
 attribute float crowdVertex;
+attribute vec2 crowdSpan;
 vec4 crowdFetch( sampler2D s, int i ) {
 	return texelFetch( s, ivec2( i % CROWD_ROW, i / CROWD_ROW ), 0 );
 }
-// The vertex's entry in a target's values: its own index for a dense
-// target, its entry in the target's zone list for a sparse one.
-int crowdEntry( int vertex, int group ) {
-	if ( group == -1 ) return vertex;
-	if ( group < 0 ) return -1;
-	return int( crowdFetch( crowdLut, vertex * crowdGroups + group ).r );
+// Adds the instance's targets listed under a slot (0: dense targets, 1 + g:
+// the targets over zone list g) at entry e of their values.
+void crowdAdd( int slot, int e, inout vec3 p, inout vec3 n ) {
+	vec4 span = texelFetch( crowdTable, ivec2( slot, gl_InstanceID ), 0 );
+	int start = int( span.x );
+	int positions = int( span.y );
+	int all = positions + int( span.z );
+	for ( int j = 0; j < all; j ++ ) {
+		vec2 entry = texelFetch( crowdEntries, ivec2( start + j, gl_InstanceID ), 0 ).xy;
+		float w = texelFetch( crowdWeights, ivec2( int( entry.x ) + 1, gl_InstanceID ), 0 ).r;
+		vec3 d = w * crowdFetch( crowdValues, int( entry.y ) + e ).xyz;
+		if ( j < positions ) p += d; else n += d;
+	}
 }
 `;
 
-// Base + sum over the instance's targets of weight x delta.
+// Base + sum over the instance's targets of weight x delta: the dense
+// targets, then the zone targets of each zone list the vertex is in.
 const SUM = /* glsl */`
-int crowdId = int( crowdVertex + 0.5 );
 vec3 crowdPosition = vec3( 0.0 );
 vec3 crowdNormal = vec3( 0.0 );
-for ( int k = 0; k < crowdK; k ++ ) {
-	float target = texelFetch( crowdActive, ivec2( k, gl_InstanceID ), 0 ).r;
-	if ( target < 0.0 ) break;
-	int t = int( target + 0.5 );
-	float w = texelFetch( crowdWeights, ivec2( t + 1, gl_InstanceID ), 0 ).r;
-	vec4 m = crowdFetch( crowdMeta, t );
-	int pg = int( m.x );
-	int ng = int( m.z );
-	int p = crowdEntry( crowdId, pg );
-	int n = ng == pg ? p : crowdEntry( crowdId, ng );
-	if ( p >= 0 ) crowdPosition += w * crowdFetch( crowdValues, int( m.y ) + p ).xyz;
-	if ( n >= 0 ) crowdNormal += w * crowdFetch( crowdValues, int( m.w ) + n ).xyz;
+crowdAdd( 0, int( crowdVertex + 0.5 ), crowdPosition, crowdNormal );
+int crowdFirst = int( crowdSpan.x );
+int crowdCount = int( crowdSpan.y );
+for ( int q = 0; q < crowdCount; q ++ ) {
+	vec2 zone = crowdFetch( crowdZones, crowdFirst + q ).xy;
+	crowdAdd( int( zone.x ) + 1, int( zone.y ), crowdPosition, crowdNormal );
 }
 `;
 
@@ -79,16 +80,44 @@ function crowdMaterial(base, uniforms) {
   return m;
 }
 
-function activeTexture(nodes, list) {
-  let k = 1;
-  for (const i of list) k = Math.max(k, nodes[i].targets.length);
-  const data = new Float32Array(k * list.length).fill(-1);
-  list.forEach((i, row) => data.set(nodes[i].targets, row * k));
-  const t = new THREE.DataTexture(data, k, list.length, THREE.RedFormat, THREE.FloatType);
-  t.minFilter = THREE.NearestFilter;
-  t.magFilter = THREE.NearestFilter;
-  t.needsUpdate = true;
-  return { texture: t, k };
+// What the instances of `list` (node indices) add on primitive `prim`:
+// - table: per instance (row) and slot (0: dense, 1 + g: zone list g),
+//   where its entries start, how many are positions, how many normals;
+// - entries: per instance, (target, offset of the target's values).
+export function instanceTextures(prim, nodes, list) {
+  const slots = prim.groups.length + 1;
+  const per = list.map((node) => {
+    const bySlot = Array.from({ length: slots }, () => [[], []]);
+    for (const t of nodes[node].targets) {
+      const target = prim.targets[t];
+      ['position', 'normal'].forEach((which, k) => {
+        const { group, offset } = target[which];
+        if (group !== -2) bySlot[group + 1][k].push(t, offset);
+      });
+    }
+    return bySlot;
+  });
+  let width = 1;
+  for (const bySlot of per) {
+    let n = 0;
+    for (const [p, q] of bySlot) n += (p.length + q.length) / 2;
+    width = Math.max(width, n);
+  }
+  const table = new Float32Array(slots * list.length * 4);
+  const entries = new Float32Array(width * list.length * 2);
+  per.forEach((bySlot, row) => {
+    let at = 0;
+    bySlot.forEach(([p, q], slot) => {
+      table.set([at, p.length / 2, q.length / 2, 0], (row * slots + slot) * 4);
+      entries.set(p, (row * width + at) * 2);
+      entries.set(q, (row * width + at + p.length / 2) * 2);
+      at += (p.length + q.length) / 2;
+    });
+  });
+  return {
+    table: floatTexture(table, slots, list.length, THREE.RGBAFormat),
+    entries: floatTexture(entries, width, list.length, THREE.RGFormat),
+  };
 }
 
 // The crowd's mesh of a primitive: its index, positions and normals, and
@@ -98,7 +127,7 @@ function activeTexture(nodes, list) {
 // vertices are clustered on a grid, each cluster kept as the one of its
 // vertices nearest to its mean (so the targets apply to it unchanged), and
 // the triangles that do not collapse are kept.
-export function crowdGeometry(base, target = Infinity) {
+export function crowdGeometry(base, span, target = Infinity) {
   const V = base.attributes.position.count;
   const g = new THREE.BufferGeometry();
   if (target >= V * 0.75) {
@@ -106,11 +135,12 @@ export function crowdGeometry(base, target = Infinity) {
     g.setAttribute('position', base.attributes.position);
     g.setAttribute('normal', base.attributes.normal);
     g.setAttribute('crowdVertex', new THREE.BufferAttribute(Float32Array.from({ length: V }, (_, i) => i), 1));
+    g.setAttribute('crowdSpan', new THREE.BufferAttribute(span, 2));
+    g.morphTargetsRelative = true;
     g.userData.vertices = V;
     return g;
   }
   const pos = base.attributes.position.array;
-  const nor = base.attributes.normal.array;
   base.computeBoundingBox();
   const lo = base.boundingBox.min;
   const cells = (size) => {
@@ -168,15 +198,18 @@ export function crowdGeometry(base, target = Infinity) {
     triangles.push(a, b, c);
   }
   const p = new Float32Array(kept.length * 3);
-  const n = new Float32Array(kept.length * 3);
+  const zs = new Float32Array(kept.length * 2);
   kept.forEach((v, i) => {
     p.set(pos.subarray(v * 3, v * 3 + 3), i * 3);
-    n.set(nor.subarray(v * 3, v * 3 + 3), i * 3);
+    zs.set(span.subarray(v * 2, v * 2 + 2), i * 2);
   });
   g.setIndex(triangles);
   g.setAttribute('position', new THREE.BufferAttribute(p, 3));
-  g.setAttribute('normal', new THREE.BufferAttribute(n, 3));
+  // The coarse surface's own normals (a kept vertex's normal belongs to
+  // the fine surface around it: the face's folds would catch the light).
+  g.computeVertexNormals();
   g.setAttribute('crowdVertex', new THREE.BufferAttribute(Float32Array.from(kept), 1));
+  g.setAttribute('crowdSpan', new THREE.BufferAttribute(zs, 2));
   g.userData.vertices = kept.length;
   return g;
 }
@@ -240,8 +273,8 @@ export class Crowd {
 
   // parts: [{ part, people: [person index, ...] }]; people: everyone;
   // xs: the chart's x of each person; full: every vertex whatever the
-  // crowd's size (else coarse meshes above BUDGET vertices).
-  build(parts, people, xs, full = false) {
+  // crowd's size (else coarse meshes above `budget` vertices).
+  build(parts, people, xs, full = false, budget = BUDGET) {
     this.clear();
     this.parts = parts;
     this.people = people;
@@ -256,8 +289,9 @@ export class Crowd {
     this.offsets = layout(people, xs, this.size);
     const n = parts.reduce((a, p) => a + p.people.length, 0);
     const total = first.geometries.reduce((a, g) => a + g.attributes.position.count, 0);
-    this.coarse = !full && n * total > BUDGET;
-    const perPerson = Math.max(300, Math.floor(BUDGET / Math.max(1, n)));
+    this.coarse = !full && n * total > budget;
+    // The share of vertices kept.
+    const share = Math.max(300 / total, budget / Math.max(1, n) / total);
     this.vertices = 0;
     const matrix = new THREE.Matrix4();
     const influences = { morphTargetInfluences: null };
@@ -266,16 +300,18 @@ export class Crowd {
       if (T + 1 > this.renderer.capabilities.maxTextureSize) {
         throw new Error(`a pack of ${T} targets: more than this browser's texture width`);
       }
-      const key = this.coarse ? `coarse${perPerson}` : 'full';
+      const tex = part.primitives.map(textures);
+      const key = this.coarse ? `coarse${share}` : 'full';
       part.crowdGeometries = part.crowdGeometries || {};
       if (!part.crowdGeometries[key]) {
-        part.crowdGeometries[key] = part.geometries.map((g) => {
+        part.crowdGeometries[key] = part.geometries.map((g, k) => {
           const v = g.attributes.position.count;
-          return crowdGeometry(g, this.coarse && v > SMALL ? perPerson : Infinity);
+          if (!this.coarse) return crowdGeometry(g, tex[k].span);
+          return v <= SMALL ? null : crowdGeometry(g, tex[k].span, Math.round(v * share));
         });
       }
       const geometries = part.crowdGeometries[key];
-      if (part === first) this.vertices = geometries.reduce((a, g) => a + g.userData.vertices, 0);
+      if (part === first) this.vertices = geometries.reduce((a, g) => a + (g ? g.userData.vertices : 0), 0);
       const weights = new Float32Array(T);
       influences.morphTargetInfluences = weights;
       // The part's people by colour class, in chunks.
@@ -287,12 +323,14 @@ export class Crowd {
         if (!byClass.has(c)) byClass.set(c, []);
         byClass.get(c).push([person, node]);
       }
-      const tex = part.primitives.map(textures);
       for (const [c, members] of byClass) {
         for (let s = 0; s < members.length; s += CHUNK) {
           const chunk = members.slice(s, s + CHUNK);
-          const active = activeTexture(part.nodes, chunk.map(([, node]) => node));
-          const im0 = new THREE.InstancedMesh(geometries[0], null, chunk.length);
+          const nodes = chunk.map(([, node]) => node);
+          // glTF targets are relative: the base influence is 1.
+          const relative = new THREE.BufferGeometry();
+          relative.morphTargetsRelative = true;
+          const im0 = new THREE.InstancedMesh(relative, null, chunk.length);
           chunk.forEach(([person, node], i) => {
             const nd = part.nodes[node];
             weights.fill(0);
@@ -304,32 +342,35 @@ export class Crowd {
           // One weight texture and instance matrices for all the primitives.
           const weightTexture = im0.morphTexture;
           weightTexture.needsUpdate = true;
-          const at = this.meshes.length;
+          const group = [];
           geometries.forEach((geometry, k) => {
-            const im = k === 0 ? im0 : new THREE.InstancedMesh(geometry, null, chunk.length);
-            if (k > 0) {
-              im.instanceMatrix.copy(im0.instanceMatrix);
-              im.morphTexture = weightTexture;
-            }
+            if (!geometry) return;
+            const im = new THREE.InstancedMesh(geometry, null, chunk.length);
+            im.instanceMatrix.copy(im0.instanceMatrix);
             im.instanceMatrix.needsUpdate = true;
+            im.morphTexture = weightTexture;
+            const own = instanceTextures(part.primitives[k], part.nodes, nodes);
             const uniforms = {
               crowdWeights: { value: weightTexture },
-              crowdActive: { value: active.texture },
-              crowdK: { value: active.k },
-              crowdMeta: { value: tex[k].meta },
-              crowdLut: { value: tex[k].lut },
+              crowdTable: { value: own.table },
+              crowdEntries: { value: own.entries },
+              crowdZones: { value: tex[k].zones },
               crowdValues: { value: tex[k].values },
-              crowdGroups: { value: tex[k].groups },
             };
             im.material = crowdMaterial(part.classes[c][k].material, uniforms);
             im.material.userData.crowd = uniforms;
             // Morphs move vertices outside the base mesh's bounds.
             im.frustumCulled = false;
-            im.userData = { part, primitive: k, own: [weightTexture, active.texture] };
+            im.userData = { part, primitive: k, own: [own.table, own.entries] };
             this.scene.add(im);
             this.meshes.push(im);
+            group.push(im);
           });
-          chunk.forEach(([person], i) => { this.where[person] = { mesh: at, instance: i }; });
+          // im0 only filled the weight texture (setMorphAt) and matrices.
+          im0.morphTexture = null;
+          im0.dispose();
+          relative.dispose();
+          chunk.forEach(([person], i) => { this.where[person] = { meshes: group, instance: i }; });
           this.count += chunk.length;
         }
       }
@@ -349,7 +390,7 @@ export class Crowd {
     for (const im of this.meshes) {
       this.scene.remove(im);
       im.material.dispose();
-      if (im.userData.primitive === 0) for (const t of im.userData.own) t.dispose();
+      for (const t of im.userData.own) t.dispose();
       im.dispose();
     }
     this.meshes = [];
@@ -450,7 +491,7 @@ export class Crowd {
   weightsOf(i) {
     const w = this.where[i];
     if (!w) return null;
-    const im = this.meshes[w.mesh];
+    const im = w.meshes[0];
     const out = { morphTargetInfluences: new Array(im.userData.part.targetCount).fill(0) };
     im.getMorphAt(w.instance, out);
     return out.morphTargetInfluences;
@@ -462,40 +503,46 @@ export class Crowd {
   emulate(i) {
     const w = this.where[i];
     if (!w) return null;
-    const part = this.meshes[w.mesh].userData.part;
+    const part = w.meshes[0].userData.part;
     const row = w.instance;
     const ids = [];
     const out = [];
     let start = 0;
     part.geometries.forEach((full, k) => {
-      const im = this.meshes[w.mesh + k];
+      const im = w.meshes.find((m) => m.userData.primitive === k);
+      if (!im) {
+        start += full.attributes.position.count;
+        return;
+      }
       const geometry = im.geometry;
       const u = im.material.userData.crowd;
-      const texel = (tex, at, c) => {
-        const x = at % ROW;
-        const y = Math.floor(at / ROW);
-        const d = tex.image.data;
+      // texelFetch(tex, (x, y)) and crowdFetch(tex, i), of c floats.
+      const texel = (tex, x, y, c) => {
         const s = (y * tex.image.width + x) * c;
-        return c === 1 ? [d[s]] : [d[s], d[s + 1], d[s + 2], d[s + 3]];
+        return Array.from(tex.image.data.subarray(s, s + c));
       };
-      const weights = u.crowdWeights.value.image;
-      const active = u.crowdActive.value.image;
+      const fetch = (tex, at, c) => texel(tex, at % ROW, Math.floor(at / ROW), c);
+      const add = (slot, e, p, n) => {
+        const [first, positions, normals] = texel(u.crowdTable.value, slot, row, 4);
+        for (let j = 0; j < positions + normals; j++) {
+          const [t, offset] = texel(u.crowdEntries.value, first + j, row, 2);
+          const [wt] = texel(u.crowdWeights.value, t + 1, row, 1);
+          const d = fetch(u.crowdValues.value, offset + e, 4);
+          const to = j < positions ? p : n;
+          to[0] += wt * d[0]; to[1] += wt * d[1]; to[2] += wt * d[2];
+        }
+      };
       const base = geometry.attributes.position.array;
       const vertex = geometry.attributes.crowdVertex.array;
-      const G = u.crowdGroups.value;
-      const entry = (g, v) => (g === -1 ? v : g < 0 ? -1 : texel(u.crowdLut.value, v * G + g, 1)[0]);
+      const span = geometry.attributes.crowdSpan.array;
       for (let j = 0; j < geometry.attributes.position.count; j++) {
         const v = Math.round(vertex[j]);
         const p = [base[j * 3], base[j * 3 + 1], base[j * 3 + 2]];
-        for (let a = 0; a < u.crowdK.value; a++) {
-          const t = active.data[row * active.width + a];
-          if (t < 0) break;
-          const wt = weights.data[row * weights.width + t + 1];
-          const m = texel(u.crowdMeta.value, t, 4);
-          const e = entry(m[0], v);
-          if (e < 0) continue;
-          const d = texel(u.crowdValues.value, m[1] + e, 4);
-          p[0] += wt * d[0]; p[1] += wt * d[1]; p[2] += wt * d[2];
+        const n = [0, 0, 0];
+        add(0, v, p, n);
+        for (let q = 0; q < span[j * 2 + 1]; q++) {
+          const [g, e] = fetch(u.crowdZones.value, span[j * 2] + q, 2);
+          add(g + 1, e, p, n);
         }
         ids.push(start + v);
         out.push(p[0], p[1], p[2]);
@@ -513,7 +560,7 @@ export class Crowd {
   check(i, objects) {
     const w = this.where[i];
     const o = this.offsets[i];
-    const own = new Set(this.meshes.slice(w.mesh, w.mesh + this.meshes[w.mesh].userData.part.geometries.length));
+    const own = new Set(w.meshes);
     const saved = this.camera.clone();
     const target = this.controls.target.clone();
     const hidden = new THREE.Matrix4().makeScale(0, 0, 0);

@@ -326,6 +326,7 @@ async function drawCrowd(c, build) {
   await new Promise((r) => requestAnimationFrame(r));
   const t1 = performance.now();
   build();
+  crowdRoot.dataset.buildMs = String(Math.round(performance.now() - t1));
   c.render();
   const gl = c.renderer.getContext();
   const fence = gl.fenceSync(gl.SYNC_GPU_COMMANDS_COMPLETE, 0);
@@ -461,6 +462,10 @@ if (data.crowd) {
       }
       return crowd.check(person(id), objects);
     },
+    // Builds the crowd again with another vertex budget (coarse meshes
+    // when the crowd has more vertices).
+    rebuild: (budget) => drawCrowd(crowd, () => crowd.build(crowd.parts, crowd.people, crowd.xs, false, budget)),
+    get coarse() { return crowd ? crowd.coarse : null; },
     // One frame of the crowd drawn and waited for: milliseconds.
     frame: () => {
       const t = performance.now();

@@ -284,7 +284,7 @@ export function individual(part, node) {
   return group;
 }
 
-function floatTexture(data, width, height, format) {
+export function floatTexture(data, width, height, format) {
   const t = new THREE.DataTexture(data, width, height, format, THREE.FloatType);
   t.minFilter = THREE.NearestFilter;
   t.magFilter = THREE.NearestFilter;
@@ -295,40 +295,50 @@ function floatTexture(data, width, height, format) {
 
 // A 1D array of `n` texels (`c` floats each) as a ROW-wide texture.
 export function rowsTexture(array, n, c) {
+  n = Math.max(1, n);
   const height = Math.max(1, Math.ceil(n / ROW));
   let data = array;
   if (data.length !== ROW * height * c) {
     data = new Float32Array(ROW * height * c);
     data.set(array.subarray(0, n * c));
   }
-  return floatTexture(data, ROW, height, c === 4 ? THREE.RGBAFormat : THREE.RedFormat);
+  const format = { 1: THREE.RedFormat, 2: THREE.RGFormat, 4: THREE.RGBAFormat }[c];
+  return floatTexture(data, ROW, height, format);
 }
 
-// A primitive's targets as textures (cached on it):
-// - meta: per target (position group, position offset, normal group,
-//   normal offset);
-// - lut: per vertex and group, the vertex's entry in the group's list
-//   (-1: not in it), at vertex * groups + group;
-// - values: every delta (xyz).
+// A primitive's targets for the crowd's shader (cached on it):
+// - values: every delta (xyz), as a texture;
+// - zones: per vertex, the zone lists it is in, as (group, entry in the
+//   group's list) pairs, as a texture, and `span`: where each vertex's
+//   pairs start and how many there are (a vertex attribute).
+// What each instance adds is listed per instance (crowd.js), by group.
 export function textures(prim) {
   if (prim.tex) return prim.tex;
-  const T = prim.targets.length;
-  const meta = new Float32Array(Math.max(1, T) * 4);
-  prim.targets.forEach((t, i) => {
-    meta.set([t.position.group, t.position.offset, t.normal.group, t.normal.offset], i * 4);
-  });
-  const G = Math.max(1, prim.groups.length);
-  if (prim.vertexCount * G >= EXACT) throw new Error('a pack primitive with too many vertices x zones');
-  const lut = new Float32Array(prim.vertexCount * G).fill(-1);
+  const V = prim.vertexCount;
+  const count = new Uint32Array(V);
+  for (const list of prim.groups) for (const v of list) count[v]++;
+  const span = new Float32Array(V * 2);
+  let total = 0;
+  for (let v = 0; v < V; v++) {
+    span[v * 2] = total;
+    span[v * 2 + 1] = count[v];
+    total += count[v];
+  }
+  if (total >= EXACT) throw new Error('a pack primitive with too many zone vertices');
+  const zones = new Float32Array(Math.max(1, total) * 2);
+  const next = new Uint32Array(V);
   prim.groups.forEach((list, g) => {
-    for (let e = 0; e < list.length; e++) lut[list[e] * G + g] = e;
+    list.forEach((v, e) => {
+      const at = span[v * 2] + next[v]++;
+      zones[at * 2] = g;
+      zones[at * 2 + 1] = e;
+    });
   });
-  const n = prim.values.length / 4;
   prim.tex = {
-    groups: G,
-    meta: rowsTexture(meta, Math.max(1, T), 4),
-    lut: rowsTexture(lut, prim.vertexCount * G, 1),
-    values: rowsTexture(prim.values, Math.max(1, n), 4),
+    groups: prim.groups.length,
+    span,
+    zones: rowsTexture(zones, Math.max(1, total), 2),
+    values: rowsTexture(prim.values, prim.values.length / 4, 4),
   };
   return prim.tex;
 }
