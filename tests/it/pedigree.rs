@@ -1,8 +1,9 @@
 //! `kindred pedigree` and `kindred view` end to end with the real binary:
 //! the case2 chart agrees with `kindred inspect` for everyone, the SVG is
 //! deterministic (golden), bad requests fail with the choices, the viewer
-//! page holds the chart, its files do not stop the next run, and the
-//! localhost server serves the folder and nothing outside it.
+//! page holds the chart, its files do not stop the next run, a pack's page
+//! offers the crowd and wraps each part once, and the localhost server
+//! serves the folder and nothing outside it.
 
 use std::io::{BufRead, BufReader, Read, Write};
 use std::path::{Path, PathBuf};
@@ -236,9 +237,59 @@ fn the_viewer_page_holds_the_chart_and_the_next_run_accepts_its_files() {
     );
     // Everything the page names is there.
     assert!(page.contains("src=\"viewer/viewer.js\""));
+    // GLBs, not a pack: no crowd view.
+    assert_eq!(page_data(&page)["crowd"], false);
     // The next run into the folder is not refused for the viewer's files.
     let r = kindred(&["run", "examples/case2.toml", "--quiet", "--out", path(&out)]);
     assert_eq!(r.code, 0, "run after view: {}", r.stderr);
+}
+
+/// The page's inline data (`<script id="kindred-data">`).
+fn page_data(page: &str) -> Value {
+    let start = page
+        .find("<script id=\"kindred-data\" type=\"application/json\">")
+        .expect("data script");
+    let body = &page[start..];
+    let body = &body[body.find('>').expect("tag end") + 1..];
+    let json = &body[..body.find("</script>").expect("data end")];
+    serde_json::from_str(&json.replace("<\\/", "</")).expect("page data")
+}
+
+#[test]
+fn a_pack_page_offers_the_crowd_and_wraps_each_part_once() {
+    let dir = tempfile::tempdir().expect("tempdir");
+    let out = dir.path().join("case1");
+    let r = kindred(&[
+        "run",
+        "examples/case1.toml",
+        "--pack",
+        "--quiet",
+        "--out",
+        path(&out),
+    ]);
+    assert_eq!(r.code, 0, "{}", r.stderr);
+    let r = kindred(&["view", path(&out), "--file-meshes"]);
+    assert_eq!(r.code, 0, "view: {}", r.stderr);
+    let page = std::fs::read_to_string(out.join("index.html")).expect("index.html");
+    let data = page_data(&page);
+    assert_eq!(data["crowd"], true);
+    let people = data["people"].as_array().expect("people");
+    assert!(people.len() > 1);
+    assert!(people.iter().all(|p| p["mesh"] == "pack/part-00000.glb"));
+    assert!(page.contains("id=\"crowd\""), "the crowd panel");
+    // One wrapper for the one part, named by the first individual in it.
+    let wrappers: Vec<String> = std::fs::read_dir(out.join("viewer/meshes"))
+        .expect("meshes")
+        .map(|e| e.expect("entry").file_name().to_string_lossy().into_owned())
+        .collect();
+    assert_eq!(wrappers, ["0.js"]);
+    let part = std::fs::read(out.join("pack/part-00000.glb")).expect("part");
+    let wrapper = std::fs::read_to_string(out.join("viewer/meshes/0.js")).expect("wrapper");
+    assert!(wrapper.starts_with("kindredMesh(0,\""));
+    assert_eq!(
+        wrapper.len(),
+        "kindredMesh(0,\"\");\n".len() + part.len().div_ceil(3) * 4
+    );
 }
 
 fn get(address: &str, target: &str) -> (String, Vec<u8>) {
