@@ -270,7 +270,7 @@ fn html(manifest: &Manifest, svg: &str, data: &Value) -> String {
 <main>
 <section id="chart">{svg}</section>
 <section id="side">
-<div id="crowd" hidden><canvas></canvas><p><label><input type="checkbox" id="crowd-full"> every vertex</label> <span class="crowd-note"></span></p></div>
+<div id="crowd" hidden><canvas></canvas><p><span class="crowd-note"></span> <label><input type="checkbox" id="crowd-full"> every vertex (a big crowd is drawn with coarse meshes)</label></p></div>
 <div id="views">
 <div class="view" id="view-a"><canvas></canvas><div class="info"></div></div>
 <div class="view" id="view-b" hidden><canvas></canvas><div class="info"></div></div>

@@ -445,7 +445,9 @@ export class Crowd {
   }
 
   // The person whose instance is nearest along the ray through a client
-  // point (their base mesh's box), or null.
+  // point, or null: the instances whose box the ray enters, nearest first,
+  // tried against their primitives' triangles (the base mesh, without its
+  // morphs) until no box is nearer than the nearest hit.
   pickAt(x, y) {
     const r = this.canvas.getBoundingClientRect();
     const ndc = new THREE.Vector2(((x - r.left) / r.width) * 2 - 1, -((y - r.top) / r.height) * 2 + 1);
@@ -453,17 +455,31 @@ export class Crowd {
     ray.setFromCamera(ndc, this.camera);
     const box = new THREE.Box3();
     const hit = new THREE.Vector3();
-    let best = null;
-    let bestD = Infinity;
+    const boxes = [];
     this.offsets.forEach((o, i) => {
       if (!o || !this.where[i]) return;
       box.min.copy(this.box.min).add(o);
       box.max.copy(this.box.max).add(o);
-      if (ray.ray.intersectBox(box, hit)) {
-        const d = hit.distanceTo(ray.ray.origin);
-        if (d < bestD) { bestD = d; best = i; }
-      }
+      if (ray.ray.intersectBox(box, hit)) boxes.push([hit.distanceTo(ray.ray.origin), i]);
     });
+    boxes.sort((a, b) => a[0] - b[0]);
+    let best = null;
+    let bestD = Infinity;
+    const probe = new THREE.Mesh(undefined, new THREE.MeshBasicMaterial({ side: THREE.DoubleSide }));
+    for (const [d, i] of boxes) {
+      if (d > bestD) break;
+      probe.position.copy(this.offsets[i]);
+      probe.updateMatrixWorld();
+      for (const im of this.where[i].meshes) {
+        probe.geometry = im.geometry;
+        const hits = ray.intersectObject(probe, false);
+        if (hits.length && hits[0].distance < bestD) {
+          bestD = hits[0].distance;
+          best = i;
+        }
+      }
+    }
+    probe.material.dispose();
     return best;
   }
 

@@ -341,9 +341,9 @@ async function drawCrowd(c, build) {
   crowdRoot.dataset.vertices = String(c.vertices);
   crowdRoot.dataset.drawMs = String(Math.round(t2 - t1));
   crowdRoot.dataset.ready = 'true';
-  const detail = c.coarse ? `coarse meshes (${c.vertices} vertices each) for a crowd this big` : `${c.vertices} vertices each`;
-  crowdNote.textContent = `${c.count} individuals in ${c.meshes.length} instanced meshes, ${detail}; ` +
-    'drag to turn, right-drag to move, wheel to zoom, click one to see it';
+  const detail = `${c.coarse ? 'coarse meshes of ' : ''}${c.vertices.toLocaleString('en')} vertices each`;
+  crowdNote.textContent = `${c.count.toLocaleString('en')} individuals in ${c.meshes.length} instanced meshes, ` +
+    `${detail}. Drag to turn, right-drag to move, wheel to zoom, click one to see it.`;
   say(`crowd of ${c.count} drawn in ${Math.round(t2 - t1)} ms`);
 }
 
@@ -489,4 +489,11 @@ function individualPositions(group) {
 
 document.body.dataset.ready = 'true';
 say(`${people.length} individuals; click one to see it`);
+// A crowd of more than this many is drawn only when asked (every part is
+// read into the page: 10,000 people are a 87 MB part).
+const CROWD_AUTO = 20000;
+if (data.crowd && people.length > CROWD_AUTO) {
+  crowdToggle.checked = false;
+  say(`${people.length} individuals; click one to see it, or tick "crowd" to read every part`);
+}
 if (data.crowd && crowdToggle.checked) showCrowd(true);
