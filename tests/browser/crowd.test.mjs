@@ -199,6 +199,9 @@ test('served pack page: clicking on the chart or on an instance shows that indiv
     const info = await page.$eval('#view-a .info', (el) => el.textContent);
     assert.match(info, /leo/);
     assert.match(info, /chin_width/);
+    // The picked gene's zone is tinted on the evaluated mesh too.
+    const gene = await page.evaluate(() => window.kindredViewer.data.traits[window.kindredViewer.data.initial].gene);
+    await page.waitForFunction((g) => document.getElementById('view-a').dataset.zone === g, gene);
     await page.click('#chart g.person[data-id="mia"]');
     await shown(page, 'mia');
     const mia = await canvasStats(page, '#view-a canvas');
