@@ -207,6 +207,13 @@ test('served pack page: clicking on the chart or on an instance shows that indiv
     const mia = await canvasStats(page, '#view-a canvas');
     assert.ok(mia.painted > mia.total * 0.05, 'mia drawn');
     assert.ok(difference(leo, mia) > 1, `leo and mia look different: ${difference(leo, mia)}`);
+    // Side by side: a second individual of the pack in the second view.
+    await page.check('#compare');
+    await page.click('#chart g.person[data-id="leo"]');
+    await page.waitForFunction(() => document.getElementById('view-b').dataset.loaded === 'leo', null, { timeout: 30000 });
+    const b = await canvasStats(page, '#view-b canvas');
+    assert.ok(difference(b, mia) > 1, 'leo beside mia');
+    await page.uncheck('#compare');
     // An instance clicked in the crowd.
     for (const id of ['kwame', 'zara']) {
       const at = await page.evaluate((who) => window.kindredViewer.crowd.screen(who), id);

@@ -8,11 +8,13 @@
 // and keep every target as a dense layer of a texture: a generated pack
 // has 1,316 targets (of which an individual uses ~40), which would take
 // 600 MB and 1,316 texture reads per vertex and instance. So the standard
-// material's vertex shader is patched (onBeforeCompile) to read, per
-// instance, the list of its targets with non-zero weight (crowdActive),
-// take each weight from three's weight texture, and add the target's delta
-// from the pack's sparse targets (pack.js textures(): a delta is found
-// through the vertex's entry in the target's zone list).
+// material's vertex shader is patched (onBeforeCompile): each instance's
+// targets with non-zero weight are listed by the zone list their deltas
+// are over (instanceTextures: slot 0 the dense targets, 1 + g zone list g),
+// and a vertex adds the dense ones and those of the zone lists it is in
+// (pack.js textures()), each weight read from three's weight texture, each
+// delta from the pack's sparse values. Big crowds get coarse meshes
+// (crowdGeometry), whose vertices keep their exact morphs.
 import * as THREE from 'three';
 import { OrbitControls } from 'three/examples/jsm/controls/OrbitControls.js';
 import { ROW, floatTexture, textures } from './pack.js';
