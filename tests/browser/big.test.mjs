@@ -6,9 +6,8 @@
 import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
 import path from 'node:path';
-import { spawnSync } from 'node:child_process';
 import { rmSync } from 'node:fs';
-import { ROOT, kindred, scratch, launch, serve, canvasStats } from './helpers.mjs';
+import { benchLineage, kindred, scratch, launch, serve, canvasStats } from './helpers.mjs';
 
 const N = 10000;
 let browser;
@@ -16,9 +15,7 @@ let out;
 let dir;
 
 before(async () => {
-  const toml = path.join(ROOT, 'examples/.bench/n10000.toml');
-  const r = spawnSync('python3', ['scripts/make_lineage.py', String(N), toml], { cwd: ROOT, encoding: 'utf8' });
-  assert.equal(r.status, 0, r.stderr);
+  const toml = benchLineage(N);
   dir = scratch('n10000');
   out = path.join(dir, 'out');
   kindred('run', toml, '--quiet', '--out', out);

@@ -3,13 +3,12 @@
 // by `kindred view --serve`. Times (printed): the page ready, the part
 // read, the crowd built, its first frame drawn, a second frame. In
 // software WebGL (SwiftShader) on 2 cores a frame takes seconds. A closer
-// view for the docs goes to docs/viewer-crowd-10000.png.
+// view for the docs: docs/viewer-crowd-10000.png, with KINDRED_SCREENSHOTS=1.
 import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
 import path from 'node:path';
-import { spawnSync } from 'node:child_process';
 import { rmSync } from 'node:fs';
-import { ROOT, kindred, scratch, launch, serve, canvasStats } from './helpers.mjs';
+import { benchLineage, canvasStats, kindred, launch, scratch, screenshotPath, serve } from './helpers.mjs';
 
 const N = 10000;
 let browser;
@@ -17,9 +16,7 @@ let out;
 let dir;
 
 before(async () => {
-  const toml = path.join(ROOT, 'examples/.bench/n10000.toml');
-  const r = spawnSync('python3', ['scripts/make_lineage.py', String(N), toml], { cwd: ROOT, encoding: 'utf8' });
-  assert.equal(r.status, 0, r.stderr);
+  const toml = benchLineage(N);
   dir = scratch('crowd-n10000');
   out = path.join(dir, 'out');
   kindred('run', toml, '--pack', '--quiet', '--out', out);
@@ -79,7 +76,7 @@ test(`a ${N}-individual pack opens as a crowd`, async () => {
       c.controls.update();
     });
     await page.evaluate(() => window.kindredViewer.crowd.frame());
-    await page.locator('#crowd canvas').screenshot({ path: path.join(ROOT, 'docs/viewer-crowd-10000.png') });
+    await page.locator('#crowd canvas').screenshot({ path: screenshotPath('viewer-crowd-10000.png') });
     assert.deepEqual(errors, []);
     await page.close();
   } finally {

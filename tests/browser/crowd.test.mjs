@@ -3,13 +3,14 @@
 // --file-meshes) and from `kindred view --serve`. Everyone is an instance
 // of the part's mesh with the node's morph weights; the evaluated morphs
 // are checked against the GLBs of a `format = "glb"` run of the same
-// lineage. The screenshot for the docs goes to docs/viewer-crowd.png.
+// lineage. KINDRED_SCREENSHOTS=1 writes the screenshot for the docs
+// (docs/viewer-crowd.png).
 import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
 import path from 'node:path';
 import { readFileSync, rmSync } from 'node:fs';
 import { pathToFileURL } from 'node:url';
-import { ROOT, kindred, scratch, launch, openPage, serve, canvasStats, difference } from './helpers.mjs';
+import { canvasStats, difference, kindred, launch, openPage, scratch, screenshotPath, serve } from './helpers.mjs';
 
 let browser;
 let dir;
@@ -105,7 +106,7 @@ test('file:// pack page: the whole crowd as instances, every instance with its n
   assert.ok(stats.painted > stats.total * 0.1, `the crowd is drawn: ${stats.painted}/${stats.total} pixels`);
   await page.click('#chart g.person[data-id="nia"]');
   await shown(page, 'nia');
-  await page.screenshot({ path: path.join(ROOT, 'docs/viewer-crowd.png') });
+  await page.screenshot({ path: screenshotPath('viewer-crowd.png') });
 
   // setMorphAt's weights (read back from the instanced meshes) are the
   // nodes' weights, as the part's JSON has them.

@@ -1,7 +1,7 @@
 // Shared by the browser tests: the kindred binary, temporary outputs, and
 // Debian's chromium driven by playwright-core (no browser download).
 import { spawn, spawnSync } from 'node:child_process';
-import { mkdtempSync } from 'node:fs';
+import { existsSync, mkdtempSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import path from 'node:path';
 import { fileURLToPath } from 'node:url';
@@ -17,6 +17,25 @@ export function kindred(...args) {
     throw new Error(`kindred ${args.join(' ')} exited ${r.status}:\n${r.stderr}`);
   }
   return r.stdout;
+}
+
+// Where a screenshot for the docs goes: docs/NAME when refreshing them
+// (KINDRED_SCREENSHOTS=1), else a temporary file, so a test run leaves the
+// committed pictures alone.
+export function screenshotPath(name) {
+  if (process.env.KINDRED_SCREENSHOTS === '1') return path.join(ROOT, 'docs', name);
+  return path.join(mkdtempSync(path.join(tmpdir(), 'kindred-shot-')), name);
+}
+
+// The generated lineage of `n` individuals, where the Rust benches keep
+// theirs (target/bench-lineages/, out of examples/); made once.
+export function benchLineage(n) {
+  const toml = path.join(ROOT, 'target/bench-lineages', `n${n}.toml`);
+  if (!existsSync(toml)) {
+    const r = spawnSync('python3', ['scripts/make_lineage.py', String(n), toml], { cwd: ROOT, encoding: 'utf8' });
+    if (r.status !== 0) throw new Error(`make_lineage.py ${n} failed:\n${r.stderr}`);
+  }
+  return toml;
 }
 
 export function scratch(name) {

@@ -1,13 +1,13 @@
 // kindred's web viewer in a real browser (Debian chromium, headless):
 // the case2 page from file:// and from `kindred view --serve`, its chart
 // against `kindred pedigree`, the 3D views, the gene picker, side by side.
-// Screenshots for the docs are written to docs/viewer-*.png.
+// Screenshots for the docs are written to docs/viewer-*.png with KINDRED_SCREENSHOTS=1.
 import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
 import path from 'node:path';
 import { readFileSync, rmSync } from 'node:fs';
 import { pathToFileURL } from 'node:url';
-import { ROOT, kindred, scratch, launch, openPage, serve, canvasStats, difference } from './helpers.mjs';
+import { canvasStats, difference, kindred, launch, openPage, scratch, screenshotPath, serve } from './helpers.mjs';
 
 let browser;
 let out;
@@ -60,7 +60,7 @@ test('file:// page: one symbol per individual, filled as kindred pedigree says, 
   }
   const sex = new Map(manifest.individuals.map((e) => [e.id, e.sex]));
   for (const s of symbols) assert.equal(s.shape, sex.get(s.id) === 'male' ? 'rect' : 'circle', s.id);
-  await page.screenshot({ path: path.join(ROOT, 'docs/viewer-chart.png') });
+  await page.screenshot({ path: screenshotPath('viewer-chart.png') });
 
   await showAndWait(page, 'wade');
   const wade = await canvasStats(page, '#view-a canvas');
@@ -68,7 +68,7 @@ test('file:// page: one symbol per individual, filled as kindred pedigree says, 
   const info = await page.$eval('#view-a .info', (el) => el.textContent);
   assert.match(info, /chin_width/);
   assert.match(info, /founder/);
-  await page.screenshot({ path: path.join(ROOT, 'docs/viewer-individual.png') });
+  await page.screenshot({ path: screenshotPath('viewer-individual.png') });
 
   await showAndWait(page, 'pia');
   const pia = await canvasStats(page, '#view-a canvas');
@@ -92,7 +92,7 @@ test('served page: side by side, and the gene picker recolours the chart and the
     const b = await canvasStats(page, '#view-b canvas');
     assert.ok(a.painted > a.total * 0.05 && b.painted > b.total * 0.05, 'both drawn');
     assert.ok(difference(a, b) > 1, 'tom and rosa differ');
-    await page.screenshot({ path: path.join(ROOT, 'docs/viewer-side-by-side.png') });
+    await page.screenshot({ path: screenshotPath('viewer-side-by-side.png') });
 
     // Another allele: every symbol follows its status string.
     const data = await page.evaluate(() => window.kindredViewer.data);

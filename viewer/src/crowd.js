@@ -18,6 +18,7 @@
 import * as THREE from 'three';
 import { OrbitControls } from 'three/examples/jsm/controls/OrbitControls.js';
 import { ROW, floatTexture, textures } from './pack.js';
+import { fitCanvas } from './canvas.js';
 
 export const CHUNK = 4096;
 // Vertices drawn per frame above which big crowds get coarse meshes.
@@ -434,11 +435,7 @@ export class Crowd {
   }
 
   resize() {
-    const w = this.canvas.clientWidth || 600;
-    const h = this.canvas.clientHeight || 400;
-    this.renderer.setSize(w, h, false);
-    this.camera.aspect = w / h;
-    this.camera.updateProjectionMatrix();
+    fitCanvas(this.renderer, this.camera, this.canvas, [600, 400]);
   }
 
   render() {

@@ -7,6 +7,7 @@ import { GLTFLoader } from 'three/examples/jsm/loaders/GLTFLoader.js';
 import { meshBytes, loadPart, loadZones } from './meshes.js';
 import { individual } from './pack.js';
 import { Crowd } from './crowd.js';
+import { fitCanvas } from './canvas.js';
 
 const data = JSON.parse(document.getElementById('kindred-data').textContent);
 const people = data.people;
@@ -160,11 +161,7 @@ class View {
   }
 
   resize() {
-    const w = this.canvas.clientWidth || 400;
-    const h = this.canvas.clientHeight || 400;
-    this.renderer.setSize(w, h, false);
-    this.camera.aspect = w / h;
-    this.camera.updateProjectionMatrix();
+    fitCanvas(this.renderer, this.camera, this.canvas, [400, 400]);
   }
 
   render() {
