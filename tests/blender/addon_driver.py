@@ -293,7 +293,14 @@ def main():
     step("inspect", ok=ok, text=s.inspect_text, view=[list(r[:4]) + [r[4]] for r in view], zone=zone)
 
     # Preview children of a couple: keep them, then preview again and discard.
-    c0 = manifest["couples"][-1]  # the last couple: heterozygous parents
+    # Two heterozygous parents: a son and a daughter of different founder
+    # couples (children of two homozygous founders would all share one
+    # genotype but for sex, so a preview of three could look identical).
+    g1 = [i for i in manifest["individuals"] if not i["founder"]]
+    son = next(i for i in g1 if i["sex"] == "male")
+    daughter = next(i for i in g1 if i["sex"] == "female"
+                    and (i["father"], i["mother"]) != (son["father"], son["mother"]))
+    c0 = {"father": son["id"], "mother": daughter["id"]}
     def select_couple():
         for o in bpy.context.view_layer.objects:
             o.select_set(o.get("kindred_id") in (c0["father"], c0["mother"]) and not o.name.startswith("label:")

@@ -191,6 +191,8 @@ def test_preview_children(addon_run):
     # maternal one of the mother's; fresh meioses do not all agree.
     father, mother = p["couple"]
     pg = p["parent_genotypes"]
+    assert any(a != b for gene, (a, b) in pg[father].items() if gene != "sex") and \
+        any(a != b for gene, (a, b) in pg[mother].items() if gene != "sex"), "the driver must pick heterozygous parents"
     for g in p["genotypes"]:
         for gene, (pat, mat) in g.items():
             if gene == "sex":
