@@ -110,6 +110,24 @@ fn bench(c: &mut Criterion) {
     });
     group.finish();
 
+    // Its normals alone, from the expressed positions.
+    recompute.model.express(
+        phenotype.sex,
+        &phenotype.shapes,
+        &recompute.lineage.alleles,
+        &mut pos,
+        &mut nor,
+    );
+    let mut group = c.benchmark_group("normals");
+    group.throughput(Throughput::Bytes(vertex_bytes / 2));
+    group.bench_function("recompute", |b| {
+        b.iter(|| {
+            recompute.model.faces().recompute(black_box(&pos), &mut nor);
+            black_box(&nor);
+        })
+    });
+    group.finish();
+
     // The GLB of the same child.
     blend.model.express(
         phenotype.sex,

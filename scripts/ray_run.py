@@ -14,18 +14,19 @@ written whole or not at all, so a retry simply writes it again.
 
 --address joins a running cluster (default: start a local one with
 --num-cpus CPUs). --kill-shard K is for testing: the first attempt of shard
-K starts kindred, SIGKILLs it mid-way and kills its own worker process, so
-that Ray retries the task. The driver prints one JSON line: the attempts per
-shard and the merge's output.
+K starts kindred under a file-size limit smaller than one output file, so
+the kernel kills it (SIGXFSZ) in the middle of its first write, then kills
+its own worker process, so that Ray retries the task. The driver prints one
+JSON line: the attempts per shard, how the killed attempt's kindred ended
+(`killed_by_signal`), and the merge's output.
 """
 
 import argparse
 import json
 import os
-import signal
+import resource
 import subprocess
 import sys
-import time
 
 import ray
 
@@ -46,14 +47,15 @@ def shard_task(kindred, lineage, k, n, out, pack, kill_marker):
     if pack:
         cmd.append("--pack")
     if kill_marker and not os.path.exists(kill_marker):
-        # First attempt of the shard under test: kill kindred mid-way, then
-        # this worker, as a lost node would.
+        # First attempt of the shard under test: kindred dies mid-write (a
+        # timed kill would often come after a small shard had finished),
+        # then this worker dies, as a lost node would.
+        def limit_file_size():
+            resource.setrlimit(resource.RLIMIT_FSIZE, (128 * 1024, resource.RLIM_INFINITY))
+
+        child = subprocess.run(cmd, preexec_fn=limit_file_size, capture_output=True)
         with open(kill_marker, "w") as f:
-            f.write(str(os.getpid()))
-        child = subprocess.Popen(cmd)
-        time.sleep(0.5)
-        child.send_signal(signal.SIGKILL)
-        child.wait()
+            f.write(str(-child.returncode if child.returncode < 0 else 0))
         os._exit(1)
     done = subprocess.run(cmd, capture_output=True, text=True)
     if done.returncode != 0:
@@ -109,7 +111,11 @@ def main(argv):
     )
     if merge.returncode != 0:
         raise RuntimeError(f"kindred merge failed ({merge.returncode}): {merge.stderr}")
-    print(json.dumps({"out": out, "shards": args.shards, "attempts": {str(k): a for k, a in sorted(attempts.items())}}))
+    summary = {"out": out, "shards": args.shards, "attempts": {str(k): a for k, a in sorted(attempts.items())}}
+    if kill_marker:
+        with open(kill_marker) as f:
+            summary["killed_by_signal"] = int(f.read().strip() or "0")
+    print(json.dumps(summary))
     return 0
 
 

@@ -41,7 +41,7 @@ use glam::{Mat3, Vec3};
 
 use super::diagnostics;
 use super::frames::{self, Similarity};
-use super::normals::{Welds, recompute, unit_or};
+use super::normals::{Faces, Welds, unit_or};
 use super::regions::{
     Landmark, SUPPORT_FACTOR, SUPPORT_SHARE, Zone, bounding_diagonal, landmark_zone, normalise,
     read_weight_map, resolve_landmark, sphere, support, uncovered_variation,
@@ -120,6 +120,8 @@ pub struct Model {
     zones: Vec<LocalZone>,
     landmarks: Vec<LandmarkZone>,
     welds: Welds,
+    /// The triangles as normal recomputation walks them.
+    faces: Faces,
     /// Share of the founders' variation that no gene covers (0..=1).
     pub uncovered: f64,
     /// What may break the surface, for `kindred check` ([`diagnostics`]).
@@ -160,6 +162,7 @@ impl Model {
         let topology = inputs.meshes[0].topology.clone();
         let n = topology.vertex_count();
         let welds = Welds::new(inputs.meshes.iter().map(|f| f.positions.as_slice()));
+        let faces = Faces::new(&topology, &welds);
         let mut scratch = Vec::new();
         let meshes: Vec<(Vec<Vec3>, Vec<Vec3>)> = inputs
             .meshes
@@ -168,7 +171,7 @@ impl Model {
                 let normals = match &f.normals {
                     Some(n) => n.iter().map(|v| unit_or(*v, Vec3::Y)).collect(),
                     None => {
-                        recompute(&topology, &f.positions, &welds, &mut scratch);
+                        faces.recompute(&f.positions, &mut scratch);
                         scratch.clone()
                     }
                 };
@@ -199,7 +202,7 @@ impl Model {
                 let mut normals = Vec::new();
                 match &g.normals {
                     Some(nn) => normals = nn.iter().map(|v| unit_or(*v, Vec3::Y)).collect(),
-                    None => recompute(&topology, &g.positions, &welds, &mut normals),
+                    None => faces.recompute(&g.positions, &mut normals),
                 }
                 return (g.positions.clone(), normals);
             }
@@ -400,6 +403,7 @@ impl Model {
             zones: local,
             landmarks,
             welds,
+            faces,
             uncovered,
             warnings,
         })
@@ -471,6 +475,11 @@ impl Model {
         &self.averages[slot(sex)]
     }
 
+    /// The triangles as normal recomputation walks them.
+    pub fn faces(&self) -> &Faces {
+        &self.faces
+    }
+
     /// Expresses a child's shape genes into `positions` and `normals`
     /// (resized and overwritten): the global gene's founder(s) in the child's
     /// sex form, then each local gene's feature in its zone.
@@ -525,7 +534,7 @@ impl Model {
                         *n = unit_or(*n, Vec3::Y);
                     }
                 } else {
-                    recompute(&self.topology, positions, &self.welds, normals);
+                    self.faces.recompute(positions, normals);
                 }
             }
             ExpressionModel::Landmark => {
@@ -543,7 +552,7 @@ impl Model {
                     }
                 }
                 // Moved vertices need new normals: the founders' do not apply.
-                recompute(&self.topology, positions, &self.welds, normals);
+                self.faces.recompute(positions, normals);
             }
         }
     }

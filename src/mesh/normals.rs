@@ -63,27 +63,73 @@ pub fn unit_or(v: Vec3, fallback: Vec3) -> Vec3 {
     }
 }
 
-/// Recomputes area-weighted normals into `out`, welded across seams.
+/// Recomputes area-weighted normals into `out`, welded across seams (a
+/// one-off: [`Faces`] keeps the tables for many meshes of one topology).
 pub fn recompute(topology: &Topology, positions: &[Vec3], welds: &Welds, out: &mut Vec<Vec3>) {
-    let n = positions.len();
-    out.clear();
-    out.resize(n, Vec3::ZERO);
-    for p in &topology.primitives {
-        let base = p.vertices.start;
-        for tri in p.indices.chunks_exact(3) {
-            let [a, b, c] = [tri[0], tri[1], tri[2]].map(|i| base + i as usize);
-            // The cross product's length is twice the area: area weighting.
-            let face = (positions[b] - positions[a]).cross(positions[c] - positions[a]);
-            for v in [a, b, c] {
-                out[welds.representative[v] as usize] += face;
-            }
+    Faces::new(topology, welds).recompute(positions, out);
+}
+
+/// The triangles of a topology as the normal computation walks them: each
+/// corner's vertex, and the welded vertex its face's normal adds to. Built
+/// once per model, so a child's normals cost one pass over flat arrays
+/// (no primitive offsets, no weld lookups).
+#[derive(Clone, Debug)]
+pub struct Faces {
+    /// Per triangle, its three vertices (over all primitives).
+    corners: Vec<[u32; 3]>,
+    /// Per triangle, the representatives of its three vertices.
+    targets: Vec<[u32; 3]>,
+    /// Per vertex, the representative of its group.
+    representative: Vec<u32>,
+}
+
+impl Faces {
+    /// The tables of `topology` welded by `welds`.
+    pub fn new(topology: &Topology, welds: &Welds) -> Self {
+        let mut corners = Vec::new();
+        for p in &topology.primitives {
+            let base = p.vertices.start as u32;
+            corners.extend(
+                p.indices
+                    .chunks_exact(3)
+                    .map(|t| [t[0], t[1], t[2]].map(|i| base + i)),
+            );
+        }
+        let targets = corners
+            .iter()
+            .map(|t| t.map(|v| welds.representative[v as usize]))
+            .collect();
+        Faces {
+            corners,
+            targets,
+            representative: welds.representative.clone(),
         }
     }
-    for v in 0..n {
-        let r = welds.representative[v] as usize;
-        out[v] = out[r];
-    }
-    for v in out.iter_mut() {
-        *v = unit_or(*v, Vec3::Y);
+
+    /// Area-weighted unit normals of `positions` into `out`, one per welded
+    /// group: each group sums its faces in triangle order, and every copy
+    /// takes its representative's normal.
+    pub fn recompute(&self, positions: &[Vec3], out: &mut Vec<Vec3>) {
+        let n = positions.len();
+        out.clear();
+        out.resize(n, Vec3::ZERO);
+        for (corners, targets) in self.corners.iter().zip(&self.targets) {
+            let [a, b, c] = corners.map(|v| positions[v as usize]);
+            // The cross product's length is twice the area: area weighting.
+            let face = (b - a).cross(c - a);
+            for t in targets {
+                out[*t as usize] += face;
+            }
+        }
+        // A representative comes before its copies, so it is already unit
+        // when they take it.
+        for v in 0..n {
+            let r = self.representative[v] as usize;
+            out[v] = if r == v {
+                unit_or(out[v], Vec3::Y)
+            } else {
+                out[r]
+            };
+        }
     }
 }

@@ -5,9 +5,8 @@
 
 use std::path::Path;
 use std::process::Stdio;
-use std::time::Duration;
 
-use crate::support::{files, kindred, kindred_command};
+use crate::support::{files, kindred};
 
 fn run(args: &[&str]) {
     let r = kindred(args);
@@ -105,8 +104,12 @@ fn a_killed_shard_is_refused_by_merge_until_it_is_re_run_alone() {
             path(&shard(k)),
         ]);
     }
-    // Shard 1 is killed while it writes.
-    let mut child = kindred_command()
+    // Shard 1 is killed while it writes: a file-size limit below one GLB
+    // makes the kernel kill it (SIGXFSZ) at its first GLB, every time, as
+    // a timed kill could not (a release build finishes case2 in 0.1 s).
+    let status = std::process::Command::new("sh")
+        .args(["-c", "ulimit -f 256 && exec \"$0\" \"$@\""])
+        .arg(env!("CARGO_BIN_EXE_kindred"))
         .args([
             "run",
             "examples/case2.toml",
@@ -116,13 +119,16 @@ fn a_killed_shard_is_refused_by_merge_until_it_is_re_run_alone() {
             "--out",
             path(&shard(1)),
         ])
+        .current_dir(crate::support::root())
         .stdout(Stdio::null())
         .stderr(Stdio::null())
-        .spawn()
-        .expect("kindred starts");
-    std::thread::sleep(Duration::from_millis(300));
-    let _ = child.kill();
-    let _ = child.wait();
+        .status()
+        .expect("sh starts kindred");
+    assert_eq!(
+        std::os::unix::process::ExitStatusExt::signal(&status),
+        Some(25),
+        "the shard must die of SIGXFSZ mid-way: {status:?}"
+    );
     let merged = dir.path().join("merged");
     let all = [shard(0), shard(1), shard(2)];
     let mut args = vec!["merge", "--out", path(&merged)];

@@ -6,6 +6,7 @@ failure, not a skip.
 """
 import json
 import os
+import signal
 import subprocess
 import sys
 from pathlib import Path
@@ -37,6 +38,7 @@ def sharded_on_ray(tmp_path, extra):
     summary = json.loads(done.stdout.strip().splitlines()[-1])
     # The killed shard ran twice (its first worker died), the others once.
     assert summary["attempts"] == {"0": 1, "1": 2, "2": 1, "3": 1}, summary
+    assert summary["killed_by_signal"] == signal.SIGXFSZ, "the first attempt must die mid-write: %s" % summary
     a, b = files(full), files(ray_out)
     assert sorted(a) == sorted(b)
     for name in a:

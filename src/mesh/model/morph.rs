@@ -33,7 +33,7 @@ use super::{Model, slot};
 use crate::genetics::expression::ShapeExpression;
 use crate::genetics::{AlleleTable, GeneIndex, Sex};
 use crate::lineage::{ExpressionModel, Lineage, NormalModel};
-use crate::mesh::normals::{recompute, unit_or};
+use crate::mesh::normals::unit_or;
 
 /// What a morph target stands for.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, PartialOrd, Ord, Hash)]
@@ -294,7 +294,7 @@ impl Model {
         if linear {
             base_normals.clone_from(&self.average_normals[0]);
         } else {
-            recompute(&self.topology, &base, &self.welds, &mut base_normals);
+            self.faces.recompute(&base, &mut base_normals);
         }
         let mut scratch = Vec::new();
         let targets = keys
@@ -322,7 +322,7 @@ impl Model {
 
     /// Recomputed normals of `positions`.
     fn normals_of(&self, positions: &[Vec3], out: &mut Vec<Vec3>) -> Vec<Vec3> {
-        recompute(&self.topology, positions, &self.welds, out);
+        self.faces.recompute(positions, out);
         out.clone()
     }
 
