@@ -119,7 +119,6 @@ pub struct Model {
     global: Option<GeneIndex>,
     zones: Vec<LocalZone>,
     landmarks: Vec<LandmarkZone>,
-    welds: Welds,
     /// The triangles as normal recomputation walks them.
     faces: Faces,
     /// Share of the founders' variation that no gene covers (0..=1).
@@ -402,7 +401,6 @@ impl Model {
             global: rest,
             zones: local,
             landmarks,
-            welds,
             faces,
             uncovered,
             warnings,
@@ -497,21 +495,14 @@ impl Model {
         let blend =
             self.expression == ExpressionModel::Region && self.normals == NormalModel::Blend;
 
-        positions.clear();
-        positions.extend_from_slice(&self.averages[s]);
+        add_scaled(positions, &self.averages[s], &body, &self.displacements);
         if blend {
-            normals.clear();
-            normals.extend_from_slice(&self.average_normals[s]);
-        }
-        for &(b, x) in &body {
-            for (p, d) in positions.iter_mut().zip(&self.displacements[b]) {
-                *p += *d * x;
-            }
-            if blend {
-                for (n, d) in normals.iter_mut().zip(&self.normal_deltas[b]) {
-                    *n += *d * x;
-                }
-            }
+            add_scaled(
+                normals,
+                &self.average_normals[s],
+                &body,
+                &self.normal_deltas,
+            );
         }
         match self.expression {
             ExpressionModel::Region => {
@@ -592,15 +583,30 @@ impl Model {
     }
 }
 
+/// `out = base + Σ x_b · deltas[b]` (resized), summed in the order of the
+/// terms. Over the floats as one flat array, so the loops vectorise: the
+/// same operations on every component as on [`Vec3`]s, so the same bits.
+fn add_scaled(out: &mut Vec<Vec3>, base: &[Vec3], terms: &Mix, deltas: &[Vec<Vec3>]) {
+    out.clear();
+    out.extend_from_slice(base);
+    let flat: &mut [f32] = bytemuck::cast_slice_mut(&mut out[..]);
+    for &(b, x) in terms {
+        let d: &[f32] = bytemuck::cast_slice(&deltas[b][..]);
+        for (p, d) in flat.iter_mut().zip(d) {
+            *p += *d * x;
+        }
+    }
+}
+
 /// Swaps the body's feature in one zone for the mix of `alleles`:
 /// `Σ_body x F_body (target − ℓ_body) = F̄ target − Σ_body x F_body ℓ_body`,
 /// with `F̄ = Σ_body x F_body` once per zone and `F_body ℓ_body` stored.
-fn place_feature(
-    zone: &LocalZone,
+fn place_feature<'a>(
+    zone: &'a LocalZone,
     alleles: &Mix,
     body: &Mix,
     positions: &mut [Vec3],
-    mut normals: Option<&mut [Vec3]>,
+    normals: Option<&mut [Vec3]>,
 ) {
     let (linear, rotation) = if body.is_empty() {
         (Mat3::IDENTITY, Mat3::IDENTITY)
@@ -611,16 +617,71 @@ fn place_feature(
                 (l + p.linear * x, r + p.rotation * x)
             })
     };
-    let mix = |values: &[Vec<Vec3>], terms: &Mix, k: usize| -> Vec3 {
-        terms.iter().map(|&(f, y)| values[f][k] * y).sum()
+    let terms = |values: &'a [Vec<Vec3>], mix: &Mix| -> Terms<'a> {
+        mix.iter().map(|&(f, y)| (&values[f][..], y)).collect()
     };
-    for (k, &(v, w)) in zone.zone.weights.iter().enumerate() {
-        let v = v as usize;
-        let target = mix(&zone.features, alleles, k);
-        positions[v] += (linear * target - mix(&zone.placed, body, k)) * w;
-        if let Some(normals) = normals.as_deref_mut() {
-            let target = mix(&zone.normal_features, alleles, k);
-            normals[v] += (rotation * target - mix(&zone.placed_normals, body, k)) * w;
+    let weights = &zone.zone.weights;
+    shift_zone(
+        weights,
+        &terms(&zone.features, alleles),
+        &terms(&zone.placed, body),
+        linear,
+        positions,
+    );
+    if let Some(normals) = normals {
+        shift_zone(
+            weights,
+            &terms(&zone.normal_features, alleles),
+            &terms(&zone.placed_normals, body),
+            rotation,
+            normals,
+        );
+    }
+}
+
+/// Per-vertex arrays of a zone with their weights in a mix.
+type Terms<'a> = Vec<(&'a [Vec3], f32)>;
+
+/// `out[v] += (m · Σ targets − Σ own) · w` over a zone's `(v, w)`: the sums
+/// taken term by term from zero, in order, as [`Iterator::sum`] does. Mixes
+/// of one or two terms (nearly all: a gene has two alleles) get loops of
+/// their own, unrolled, over slices checked once.
+fn shift_zone(
+    weights: &[(u32, f32)],
+    targets: &Terms<'_>,
+    own: &Terms<'_>,
+    m: Mat3,
+    out: &mut [Vec3],
+) {
+    fn fixed<const A: usize, const B: usize>(
+        weights: &[(u32, f32)],
+        targets: &Terms<'_>,
+        own: &Terms<'_>,
+        m: Mat3,
+        out: &mut [Vec3],
+    ) {
+        let n = weights.len();
+        let t: [(&[Vec3], f32); A] = std::array::from_fn(|i| (&targets[i].0[..n], targets[i].1));
+        let o: [(&[Vec3], f32); B] = std::array::from_fn(|i| (&own[i].0[..n], own[i].1));
+        for (k, &(v, w)) in weights.iter().enumerate() {
+            let target = t.iter().fold(Vec3::ZERO, |s, (a, y)| s + a[k] * *y);
+            let placed = o.iter().fold(Vec3::ZERO, |s, (a, x)| s + a[k] * *x);
+            out[v as usize] += (m * target - placed) * w;
+        }
+    }
+    match (targets.len(), own.len()) {
+        (1, 0) => fixed::<1, 0>(weights, targets, own, m, out),
+        (1, 1) => fixed::<1, 1>(weights, targets, own, m, out),
+        (1, 2) => fixed::<1, 2>(weights, targets, own, m, out),
+        (2, 0) => fixed::<2, 0>(weights, targets, own, m, out),
+        (2, 1) => fixed::<2, 1>(weights, targets, own, m, out),
+        (2, 2) => fixed::<2, 2>(weights, targets, own, m, out),
+        _ => {
+            for (k, &(v, w)) in weights.iter().enumerate() {
+                let target = targets.iter().fold(Vec3::ZERO, |s, (a, y)| s + a[k] * *y);
+                let placed = own.iter().fold(Vec3::ZERO, |s, (a, x)| s + a[k] * *x);
+                out[v as usize] += (m * target - placed) * w;
+            }
         }
     }
 }

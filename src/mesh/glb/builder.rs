@@ -51,8 +51,23 @@ impl ViewData<'_> {
         }
     }
 
+    /// Appends the little-endian bytes to `out`. On a little-endian machine
+    /// the floats and `u32`s already are those bytes, and are copied whole.
+    fn append(&self, out: &mut Vec<u8>) {
+        #[cfg(target_endian = "little")]
+        match self {
+            ViewData::Vec3s(v) => return out.extend_from_slice(bytemuck::cast_slice(v)),
+            ViewData::Vec2s(v) => return out.extend_from_slice(bytemuck::cast_slice(v)),
+            ViewData::U32s(v) => return out.extend_from_slice(bytemuck::cast_slice(v)),
+            ViewData::U16s(_) => {}
+        }
+        let start = out.len();
+        out.resize(start + self.len(), 0);
+        self.fill(&mut out[start..]);
+    }
+
     /// Writes the little-endian bytes into `dst` (exactly [`Self::len`] long).
-    pub(crate) fn fill(&self, dst: &mut [u8]) {
+    fn fill(&self, dst: &mut [u8]) {
         match self {
             ViewData::Vec3s(v) => {
                 for (d, v) in dst.chunks_exact_mut(12).zip(*v) {
@@ -150,12 +165,14 @@ impl<'a> Bin<'a> {
         out.resize(20 + json_padded, b' ');
         out.extend_from_slice(&(bin_len as u32).to_le_bytes());
         out.extend_from_slice(b"BIN\0");
+        // Views are laid out in order: each is appended after the zeros
+        // that align it (no pass clearing the whole chunk first).
         let start = out.len();
-        out.resize(start + bin_len, 0);
-        let bin = &mut out[start..];
         for (offset, data) in &self.views {
-            data.fill(&mut bin[*offset..*offset + data.len()]);
+            out.resize(start + offset, 0);
+            data.append(out);
         }
+        out.resize(start + bin_len, 0);
     }
 }
 
