@@ -620,19 +620,15 @@ fn place_feature<'a>(
     let terms = |values: &'a [Vec<Vec3>], mix: &Mix| -> Terms<'a> {
         mix.iter().map(|&(f, y)| (&values[f][..], y)).collect()
     };
-    let weights = &zone.zone.weights;
-    shift_zone(
-        weights,
-        &terms(&zone.features, alleles),
-        &terms(&zone.placed, body),
-        linear,
-        positions,
-    );
+    let shift = |features, placed, m, out: &mut [Vec3]| {
+        let (targets, own) = (terms(features, alleles), terms(placed, body));
+        shift_zone(&zone.zone.weights, &targets, &own, m, out);
+    };
+    shift(&zone.features, &zone.placed, linear, positions);
     if let Some(normals) = normals {
-        shift_zone(
-            weights,
-            &terms(&zone.normal_features, alleles),
-            &terms(&zone.placed_normals, body),
+        shift(
+            &zone.normal_features,
+            &zone.placed_normals,
             rotation,
             normals,
         );
@@ -653,6 +649,20 @@ fn shift_zone(
     m: Mat3,
     out: &mut [Vec3],
 ) {
+    /// The loop, over terms of a length known at compile time (arrays) or
+    /// not (slices).
+    fn apply<'a, T, O>(weights: &[(u32, f32)], t: T, o: O, m: Mat3, out: &mut [Vec3])
+    where
+        T: AsRef<[(&'a [Vec3], f32)]>,
+        O: AsRef<[(&'a [Vec3], f32)]>,
+    {
+        let (t, o) = (t.as_ref(), o.as_ref());
+        for (k, &(v, w)) in weights.iter().enumerate() {
+            let target = t.iter().fold(Vec3::ZERO, |s, (a, y)| s + a[k] * *y);
+            let placed = o.iter().fold(Vec3::ZERO, |s, (a, x)| s + a[k] * *x);
+            out[v as usize] += (m * target - placed) * w;
+        }
+    }
     fn fixed<const A: usize, const B: usize>(
         weights: &[(u32, f32)],
         targets: &Terms<'_>,
@@ -663,11 +673,7 @@ fn shift_zone(
         let n = weights.len();
         let t: [(&[Vec3], f32); A] = std::array::from_fn(|i| (&targets[i].0[..n], targets[i].1));
         let o: [(&[Vec3], f32); B] = std::array::from_fn(|i| (&own[i].0[..n], own[i].1));
-        for (k, &(v, w)) in weights.iter().enumerate() {
-            let target = t.iter().fold(Vec3::ZERO, |s, (a, y)| s + a[k] * *y);
-            let placed = o.iter().fold(Vec3::ZERO, |s, (a, x)| s + a[k] * *x);
-            out[v as usize] += (m * target - placed) * w;
-        }
+        apply(weights, t, o, m, out);
     }
     match (targets.len(), own.len()) {
         (1, 0) => fixed::<1, 0>(weights, targets, own, m, out),
@@ -676,13 +682,7 @@ fn shift_zone(
         (2, 0) => fixed::<2, 0>(weights, targets, own, m, out),
         (2, 1) => fixed::<2, 1>(weights, targets, own, m, out),
         (2, 2) => fixed::<2, 2>(weights, targets, own, m, out),
-        _ => {
-            for (k, &(v, w)) in weights.iter().enumerate() {
-                let target = targets.iter().fold(Vec3::ZERO, |s, (a, y)| s + a[k] * *y);
-                let placed = own.iter().fold(Vec3::ZERO, |s, (a, x)| s + a[k] * *x);
-                out[v as usize] += (m * target - placed) * w;
-            }
-        }
+        _ => apply(weights, targets, own, m, out),
     }
 }
 
