@@ -3,8 +3,10 @@
 //! (a) a child from a fresh meiosis of each parent (`family::child`: how a
 //! lineage breeds each child and how `kindred cross` makes its children),
 //! without and with a requested sex, given the stream; (b) the same with
-//! the child's named stream seeded per child, as `breed` does; (c) one
-//! meiosis on masks, and one written out as four gametes.
+//! the child's named stream seeded per child, as `breed` does; (c) the
+//! same conception written into reused flat storage, as populations breed
+//! (`child_flat`); (d) one meiosis on masks, and one written out as four
+//! gametes.
 //! Goal (SPEC §9): >= 10 million genotypes/s.
 
 use std::hint::black_box;
@@ -100,6 +102,22 @@ fn bench(c: &mut Criterion) {
                     None,
                     &mut scratch,
                 ));
+            }
+        })
+    });
+    group.bench_function("child_flat", |b| {
+        // As populations breed: the conception's masks and the child's
+        // alleles written into reused flat storage (no `Genotype` made).
+        let mut rng = rng_for(1, &["bench child flat"]);
+        let mut scratch = Conception::new(genome);
+        let mut alleles_out = vec![0; 2 * genome.len()];
+        let mut origins = vec![0u64; 2 * genome.chromosomes.len()];
+        let flat = (father.alleles(), mother.alleles());
+        b.iter(|| {
+            for _ in 0..BATCH {
+                scratch.conceive_any(genome, &mut rng);
+                scratch.write_child(genome, flat, &mut alleles_out, &mut origins);
+                black_box((&alleles_out, &origins));
             }
         })
     });
