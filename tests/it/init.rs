@@ -308,8 +308,7 @@ fn bad_drop_folders_are_refused_with_the_file_and_the_cause() {
     let empty = tmp.path().join("empty");
     std::fs::create_dir(&empty).expect("mkdir");
     let run = kindred(&["init", s(&empty)]);
-    assert_eq!(run.code, 4, "{}", run.stderr);
-    assert!(run.stderr.contains("no founders here"), "{}", run.stderr);
+    run.refused(4, "no founders here");
     assert!(!empty.join("lineage.toml").exists());
 
     // Two topologies.
@@ -318,25 +317,17 @@ fn bad_drop_folders_are_refused_with_the_file_and_the_cause() {
     write_glb(&drop.join("a.glb"), &blob(8, 12), serde_json::Value::Null);
     write_glb(&drop.join("b.glb"), &blob(8, 13), serde_json::Value::Null);
     let run = kindred(&["init", s(&drop)]);
-    assert_eq!(run.code, 4, "{}", run.stderr);
-    assert!(
-        run.stderr
-            .contains("b.glb does not share the founders' topology"),
-        "{}",
-        run.stderr
-    );
+    run.refused(4, "b.glb does not share the founders' topology");
     assert!(!drop.join("lineage.toml").exists());
 
     // A lineage outside the drop folder could not name its meshes.
     let elsewhere: PathBuf = tmp.path().join("empty/x.toml");
     std::fs::remove_file(drop.join("b.glb")).expect("rm");
     let run = kindred(&["init", s(&drop), "--out", s(&elsewhere)]);
-    assert_eq!(run.code, 2, "{}", run.stderr);
-    assert!(run.stderr.contains("is not inside"), "{}", run.stderr);
+    run.refused(2, "is not inside");
     // Not a TOML name.
     let run = kindred(&["init", s(&drop), "--out", s(&drop.join("lineage.txt"))]);
-    assert_eq!(run.code, 2, "{}", run.stderr);
-    assert!(run.stderr.contains("NAME.toml"), "{}", run.stderr);
+    run.refused(2, "NAME.toml");
     // founders.json naming a GLB that is not there.
     std::fs::write(
         drop.join("founders.json"),
@@ -344,21 +335,9 @@ fn bad_drop_folders_are_refused_with_the_file_and_the_cause() {
     )
     .expect("write");
     let run = kindred(&["init", s(&drop)]);
-    assert_eq!(run.code, 4, "{}", run.stderr);
-    assert!(
-        run.stderr
-            .contains("gone.glb does not exist, but founders.json lists it"),
-        "{}",
-        run.stderr
-    );
+    run.refused(4, "gone.glb does not exist, but founders.json lists it");
     // founders.json that is not the exporter's.
     std::fs::write(drop.join("founders.json"), "[1, 2]").expect("write");
     let run = kindred(&["init", s(&drop)]);
-    assert_eq!(run.code, 3, "{}", run.stderr);
-    assert!(
-        run.stderr
-            .contains("founders.json: founders: not the exporter's format"),
-        "{}",
-        run.stderr
-    );
+    run.refused(3, "founders.json: founders: not the exporter's format");
 }

@@ -12,10 +12,10 @@ use kindred::genetics::population::{
 };
 use kindred::genetics::{AlleleId, AlleleTable, GeneIndex, GeneKind, Sex};
 use kindred::lineage::Lineage;
-use kindred::mesh::model::{Model, ModelInputs};
+use kindred::mesh::model::Model;
 use proptest::prelude::*;
 
-use crate::mesh::{grid, grid_founder};
+use crate::mesh::{four_founder_model, four_grid_founders};
 use crate::support::{CHI2_CRITICAL_0_001, chi_square, kindred, lineage_str, root};
 
 /// Normal two-sided alpha = 0.001 quantile.
@@ -372,22 +372,7 @@ mutation = {{ rate = 0.05 }}
 "#
     );
     let l = lineage_str("tests/lineages/mesh/mutation.toml", &text);
-    let base = grid(9, 3, false);
-    let founders = vec![
-        grid_founder(&base, Sex::Male, 1),
-        grid_founder(&base, Sex::Male, 2),
-        grid_founder(&base, Sex::Female, 3),
-        grid_founder(&base, Sex::Female, 4),
-    ];
-    let sexes = [Sex::Male, Sex::Male, Sex::Female, Sex::Female];
-    let inputs = ModelInputs {
-        meshes: &founders,
-        founder_mesh: &[0, 1, 2, 3],
-        sexes: &sexes,
-        female_average: None,
-        male_average: None,
-    };
-    let model = Model::build(&l, &inputs).unwrap_or_else(|p| panic!("model: {p:?}"));
+    let model = four_founder_model(&l, &four_grid_founders());
     (l, model)
 }
 

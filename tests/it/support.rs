@@ -173,6 +173,15 @@ pub struct Run {
     pub stderr: String,
 }
 
+impl Run {
+    /// Asserts that the run exited with `code` and said `text` on stderr.
+    #[track_caller]
+    pub fn refused(&self, code: i32, text: &str) {
+        assert_eq!(self.code, code, "{}", self.stderr);
+        assert!(self.stderr.contains(text), "{}", self.stderr);
+    }
+}
+
 /// The real `kindred` binary as a command, run in the repository root.
 pub fn kindred_command() -> std::process::Command {
     let mut command = std::process::Command::new(env!("CARGO_BIN_EXE_kindred"));

@@ -18,7 +18,7 @@
 import * as THREE from 'three';
 import { OrbitControls } from 'three/examples/jsm/controls/OrbitControls.js';
 import { ROW, floatTexture, textures } from './pack.js';
-import { fitCanvas } from './canvas.js';
+import { fitCanvas, stage } from './canvas.js';
 
 export const CHUNK = 4096;
 // Vertices drawn per frame above which big crowds get coarse meshes.
@@ -247,15 +247,7 @@ export class Crowd {
   constructor(root) {
     this.root = root;
     this.canvas = root.querySelector('canvas');
-    this.renderer = new THREE.WebGLRenderer({ canvas: this.canvas, antialias: true, preserveDrawingBuffer: true });
-    this.renderer.setPixelRatio(1);
-    this.renderer.setClearColor(0xeeeeea, 1);
-    this.scene = new THREE.Scene();
-    this.scene.add(new THREE.HemisphereLight(0xffffff, 0x555560, 2.2));
-    const sun = new THREE.DirectionalLight(0xffffff, 2.0);
-    sun.position.set(1, 2, 3);
-    this.scene.add(sun);
-    this.camera = new THREE.PerspectiveCamera(30, 1, 0.01, 1000);
+    Object.assign(this, stage(this.canvas));
     this.controls = new OrbitControls(this.camera, this.canvas);
     this.controls.addEventListener('change', () => this.render());
     this.meshes = [];

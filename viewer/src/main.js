@@ -7,7 +7,7 @@ import { GLTFLoader } from 'three/examples/jsm/loaders/GLTFLoader.js';
 import { meshBytes, loadPart, loadZones } from './meshes.js';
 import { individual } from './pack.js';
 import { Crowd } from './crowd.js';
-import { fitCanvas } from './canvas.js';
+import { fitCanvas, stage } from './canvas.js';
 
 const data = JSON.parse(document.getElementById('kindred-data').textContent);
 const people = data.people;
@@ -133,17 +133,7 @@ class View {
     this.root = root;
     this.canvas = root.querySelector('canvas');
     this.info = root.querySelector('.info');
-    this.renderer = new THREE.WebGLRenderer({
-      canvas: this.canvas, antialias: true, preserveDrawingBuffer: true,
-    });
-    this.renderer.setPixelRatio(1);
-    this.renderer.setClearColor(0xeeeeea, 1);
-    this.scene = new THREE.Scene();
-    this.scene.add(new THREE.HemisphereLight(0xffffff, 0x555560, 2.2));
-    const sun = new THREE.DirectionalLight(0xffffff, 2.0);
-    sun.position.set(1, 2, 3);
-    this.scene.add(sun);
-    this.camera = new THREE.PerspectiveCamera(30, 1, 0.01, 1000);
+    Object.assign(this, stage(this.canvas));
     this.model = null;
     this.person = null;
     this.angle = 0;

@@ -82,6 +82,31 @@ pub fn grid_founder(base: &MeshFile, sex: Sex, seed: u32) -> MeshFile {
     m
 }
 
+/// Four founders m1, m2 (male), f1, f2 (female) on one 9 x 3 grid, each
+/// jittered by its own seed.
+pub fn four_grid_founders() -> Vec<MeshFile> {
+    let base = grid(9, 3, false);
+    vec![
+        grid_founder(&base, Sex::Male, 1),
+        grid_founder(&base, Sex::Male, 2),
+        grid_founder(&base, Sex::Female, 3),
+        grid_founder(&base, Sex::Female, 4),
+    ]
+}
+
+/// The model of a lineage of founders m1, m2, f1, f2 on `founders`.
+pub fn four_founder_model(l: &Lineage, founders: &[MeshFile]) -> Model {
+    let sexes = [Sex::Male, Sex::Male, Sex::Female, Sex::Female];
+    let inputs = ModelInputs {
+        meshes: founders,
+        founder_mesh: &[0, 1, 2, 3],
+        sexes: &sexes,
+        female_average: None,
+        male_average: None,
+    };
+    Model::build(l, &inputs).unwrap_or_else(|p| panic!("model: {p:?}"))
+}
+
 pub(super) fn mean(meshes: &[&MeshFile]) -> Vec<Vec3> {
     let n = meshes[0].positions.len();
     (0..n)

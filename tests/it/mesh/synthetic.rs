@@ -67,14 +67,8 @@ struct Synthetic {
 fn synthetic(mesh_table: &str) -> Synthetic {
     let text = format!("{SYNTHETIC_HEAD}\n{mesh_table}\n{SYNTHETIC_PEOPLE}");
     let l = lineage_str("tests/lineages/mesh/synthetic.toml", &text);
-    let base = grid(9, 3, false);
-    let founders = vec![
-        grid_founder(&base, Sex::Male, 1),
-        grid_founder(&base, Sex::Male, 2),
-        grid_founder(&base, Sex::Female, 3),
-        grid_founder(&base, Sex::Female, 4),
-    ];
-    let model = synthetic_model(&l, &founders);
+    let founders = four_grid_founders();
+    let model = four_founder_model(&l, &founders);
     let female_average = mean(&[&founders[2], &founders[3]]);
     let male_average = mean(&[&founders[0], &founders[1]]);
     Synthetic {
@@ -84,19 +78,6 @@ fn synthetic(mesh_table: &str) -> Synthetic {
         female_average,
         male_average,
     }
-}
-
-/// The model of the synthetic lineage on founders m1, m2, f1, f2.
-fn synthetic_model(l: &Lineage, founders: &[MeshFile]) -> Model {
-    let sexes = [Sex::Male, Sex::Male, Sex::Female, Sex::Female];
-    let inputs = ModelInputs {
-        meshes: founders,
-        founder_mesh: &[0, 1, 2, 3],
-        sexes: &sexes,
-        female_average: None,
-        male_average: None,
-    };
-    Model::build(l, &inputs).unwrap_or_else(|p| panic!("model: {p:?}"))
 }
 
 /// The expressed mesh of a bred child of the synthetic lineage.
@@ -131,7 +112,7 @@ fn moved(mesh: &MeshFile, turn: f32, scale: f32, shift: Vec3) -> MeshFile {
 fn synthetic_with_moved_father(s: &Synthetic, turn: f32, scale: f32, shift: Vec3) -> Model {
     let mut founders = s.founders.clone();
     founders[0] = moved(&founders[0], turn, scale, shift);
-    synthetic_model(&s.lineage, &founders)
+    four_founder_model(&s.lineage, &founders)
 }
 
 #[test]
