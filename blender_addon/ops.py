@@ -256,6 +256,12 @@ def _fail(op, msg):
     return {"CANCELLED"}
 
 
+def _done(op, msg, level="INFO"):
+    set_status(msg)
+    op.report({level}, msg)
+    return {"FINISHED"}
+
+
 class KINDRED_OT_mark_founder(bpy.types.Operator):
     """Mark the selected objects (or the active shape key) as founders of this sex"""
     bl_idname = "kindred.mark_founder"
@@ -340,11 +346,7 @@ class KINDRED_OT_export_founders(bpy.types.Operator):
         msg = "exported %d founder(s) to %s" % (len(entries), drop)
         if warn:
             msg += " with %d warning(s): %s" % (len(warn), warn[0])
-            self.report({"WARNING"}, msg)
-        else:
-            self.report({"INFO"}, msg)
-        set_status(msg)
-        return {"FINISHED"}
+        return _done(self, msg, "WARNING" if warn else "INFO")
 
 
 class KINDRED_OT_create_lineage(bpy.types.Operator):
@@ -365,9 +367,7 @@ class KINDRED_OT_create_lineage(bpy.types.Operator):
         except core.AddonError as e:
             return _fail(self, str(e))
         s.lineage = lineage
-        set_status("wrote %s" % lineage)
-        self.report({"INFO"}, "wrote %s" % lineage)
-        return {"FINISHED"}
+        return _done(self, "wrote %s" % lineage)
 
 
 class KINDRED_OT_breed(bpy.types.Operator):
