@@ -12,8 +12,8 @@ use std::path::PathBuf;
 
 use criterion::{Criterion, Throughput, criterion_group, criterion_main};
 use kindred::mesh::assets::{load_assets, model};
-use kindred::pack::Pack;
 use kindred::pack::writer::{Part, node};
+use kindred::pack::{PART_SIZE, Pack};
 use serde_json::json;
 
 const NODES: usize = 10_000;
@@ -29,23 +29,31 @@ fn bench(c: &mut Criterion) {
     let mut g = c.benchmark_group("pack");
     g.sample_size(10);
     g.bench_function("targets", |b| {
-        b.iter(|| black_box(Pack::new(&lineage, &model, &family).morphs.targets.len()))
+        b.iter(|| {
+            black_box(
+                Pack::new(&lineage, &model, &family, PART_SIZE)
+                    .morphs
+                    .targets
+                    .len(),
+            )
+        })
     });
-    let pack = Pack::new(&lineage, &model, &family);
+    let pack = Pack::new(&lineage, &model, &family, PART_SIZE);
+    let part = pack.part(&lineage, &model, &family, 0);
     let extras = json!({ "kindred": { "id": "x", "sex": "female", "generation": 3, "father": "a", "mother": "b" } });
     let colours = [(0usize, [0.5f32, 0.4, 0.3, 1.0])];
     let mut bytes = Vec::new();
     g.throughput(Throughput::Elements(NODES as u64));
     g.bench_function("nodes_10000", |b| {
         b.iter(|| {
-            let mut part = Part::default();
+            let mut nodes = Part::default();
             for i in 0..NODES {
                 let p = i % people;
-                let weights = pack.weights(&lineage, &model, &family, p);
+                let weights = part.weights(&lineage, &model, &family, p);
                 let id = format!("{}_{i}", lineage.pedigree.persons[p].id);
-                part.add(&colours, &node(&id, &weights, &extras));
+                nodes.add(&colours, &node(&id, &weights, &extras));
             }
-            part.write(&model.topology, &pack.morphs, &pack.names, &mut bytes);
+            nodes.write(&model.topology, &part.morphs, &part.names, &mut bytes);
             black_box(bytes.len())
         })
     });

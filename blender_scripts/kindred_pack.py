@@ -5,7 +5,11 @@ key values = the node's weights. Blender keeps shape-key values on the mesh
 data, so every object gets a mesh of its own.
 
   blender --background --factory-startup --python-exit-code 1 \\
-      --python kindred_pack.py -- PACK.glb [--blend OUT.blend] [--dump DIR] [--limit N]
+      --python kindred_pack.py -- PACK... [--blend OUT.blend] [--dump DIR] [--limit N]
+
+PACK is a part (pack/part-NNNNN.glb) or a pack's output folder (every part
+of it, in order); several may be given. --limit N expands the first N
+individuals only.
 
 --dump writes each object's evaluated vertex positions (Blender's Z-up
 coordinates, all primitives concatenated) to DIR/<id>.npy. Runs under
@@ -69,6 +73,22 @@ def to_blender(p):
     return np.stack([p[:, 0], -p[:, 2], p[:, 1]], axis=1)
 
 
+def parts_of(paths):
+    """The part files named: GLBs as given, an output folder's parts in order."""
+    out = []
+    for path in paths:
+        if os.path.isdir(path):
+            folder = os.path.join(path, "pack")
+            found = sorted(f for f in os.listdir(folder) if f.startswith("part-") and f.endswith(".glb")) \
+                if os.path.isdir(folder) else []
+            if not found:
+                raise ValueError(f"{path} holds no pack/part-NNNNN.glb: is it the output of kindred run --pack?")
+            out.extend(os.path.join(folder, f) for f in found)
+        else:
+            out.append(path)
+    return out
+
+
 def expand(path, limit=None):
     doc, binc = read_glb(path)
     mesh0 = doc["meshes"][0]
@@ -125,13 +145,18 @@ def evaluated_positions(obj):
 
 def main(argv):
     parser = argparse.ArgumentParser(description="Expand a kindred pack into objects with shape keys.")
-    parser.add_argument("pack")
+    parser.add_argument("pack", nargs="+", help="pack part GLBs, or output folders of kindred run --pack")
     parser.add_argument("--blend")
     parser.add_argument("--dump")
     parser.add_argument("--limit", type=int)
     args = parser.parse_args(argv)
     bpy.ops.wm.read_factory_settings(use_empty=True)
-    objects = expand(args.pack, args.limit)
+    objects = []
+    for part in parts_of(args.pack):
+        left = None if args.limit is None else args.limit - len(objects)
+        if left is not None and left <= 0:
+            break
+        objects.extend(expand(part, left))
     if args.dump:
         os.makedirs(args.dump, exist_ok=True)
         for obj in objects:

@@ -44,6 +44,9 @@ pub struct BuildOptions {
     pub format: OutputFormat,
     /// Write only this shard's part of the output ([`crate::shard`]).
     pub shard: Option<Shard>,
+    /// The most individuals per pack part, in place of the lineage's
+    /// `[output] part_size`.
+    pub part_size: Option<usize>,
 }
 
 pub use crate::lineage::OutputFormat;
@@ -98,7 +101,7 @@ pub fn build_claimed(
     claim: &Claim,
     options: &BuildOptions,
 ) -> Result<BuildReport> {
-    if options.format == OutputFormat::Pack || lineage.output_format == OutputFormat::Pack {
+    if options.format == OutputFormat::Pack || lineage.output.format == OutputFormat::Pack {
         return crate::pack::build::build_claimed(lineage, model, claim, options);
     }
     let started = Instant::now();

@@ -28,6 +28,26 @@ pub enum OutputFormat {
     Pack,
 }
 
+/// `[output]`'s settings of how a run writes (besides whom it expresses,
+/// which the population plan holds).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct OutputSettings {
+    /// `format`: what a run writes per individual.
+    pub format: OutputFormat,
+    /// `part_size`: the most individuals per pack part (1 to
+    /// [`crate::pack::PART_SIZE`], the default).
+    pub part_size: usize,
+}
+
+impl Default for OutputSettings {
+    fn default() -> Self {
+        OutputSettings {
+            format: OutputFormat::Glb,
+            part_size: crate::pack::PART_SIZE,
+        }
+    }
+}
+
 /// The most individuals (founders and children) in one lineage: memory
 /// grows by a bounded amount per individual (genotypes, pedigree, ids;
 /// docs/performance.md measures it), and meshes are streamed.
@@ -204,8 +224,8 @@ pub struct Lineage {
     pub meshes: Vec<Option<FileRef>>,
     /// Expression settings.
     pub mesh: MeshSettings,
-    /// `[output] format`: what a run writes per individual.
-    pub output_format: OutputFormat,
+    /// `[output]`: what a run writes per individual.
+    pub output: OutputSettings,
     /// Things that are allowed but probably not meant (shown by `check`).
     pub warnings: Vec<Problem>,
     /// The files read to build it besides the lineage file (genome, regions).

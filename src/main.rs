@@ -68,6 +68,10 @@ enum Command {
         /// one node per individual with its weights) instead of one GLB per individual.
         #[arg(long)]
         pack: bool,
+        /// The most individuals per pack part (1 to 50000; implies --pack; default: the
+        /// lineage's `[output] part_size`, else 50000). Smaller parts give shards more to share.
+        #[arg(long, value_name = "N", value_parser = clap::builder::RangedU64ValueParser::<usize>::new().range(1..=kindred::pack::PART_SIZE as u64))]
+        part_size: Option<usize>,
         /// Write only shard K of N (0-based, e.g. 0/4 … 3/4): every N-th individual
         /// (or pack part), the whole manifest, and a shard record; join shards with `merge`.
         #[arg(long, value_name = "K/N")]
@@ -270,13 +274,14 @@ fn run_cli() -> ExitCode {
             quiet,
             confinement,
             pack,
+            part_size,
             shard,
         } => run(
             &lineage,
             out,
             jobs,
             quiet,
-            (pack, shard),
+            (pack, part_size, shard),
             &confinement.load_options(),
         ),
         Command::Merge { shards, out, quiet } => commands::merge(&shards, &out).map(|r| {
@@ -418,7 +423,7 @@ fn run(
     out: Option<PathBuf>,
     jobs: Option<usize>,
     quiet: bool,
-    (pack, shard): (bool, Option<String>),
+    (pack, part_size, shard): (bool, Option<usize>, Option<String>),
     load: &config::LoadOptions,
 ) -> kindred::Result<()> {
     kindred::build::worker_threads(jobs)?;
@@ -432,11 +437,12 @@ fn run(
         out: out.clone(),
         jobs,
         progress: !quiet,
-        format: if pack {
+        format: if pack || part_size.is_some() {
             kindred::build::OutputFormat::Pack
         } else {
             kindred::build::OutputFormat::Glb
         },
+        part_size,
         shard,
     };
     let report = commands::run_lineage(&lineage, &options)?;

@@ -25,6 +25,7 @@ mod genome;
 mod lines;
 mod mesh;
 mod mutation;
+mod output;
 mod pedigree;
 mod population;
 mod source;
@@ -188,6 +189,7 @@ impl Validator<'_> {
                 self.populate(pedigree, &genome, &mut alleles, plan, seed, &mut warnings)?
             }
         };
+        let output = self.output(file.output.as_ref().map(|o| o.get_ref()));
         let mut meshes = meshes;
         meshes.resize(pedigree.persons.len(), None);
         Some(Lineage {
@@ -201,14 +203,7 @@ impl Validator<'_> {
             meioses_per_parent: meioses,
             meshes,
             mesh,
-            output_format: match file
-                .output
-                .as_ref()
-                .map_or_else(Default::default, |o| o.get_ref().format)
-            {
-                schema::Format::Glb => crate::lineage::OutputFormat::Glb,
-                schema::Format::Pack => crate::lineage::OutputFormat::Pack,
-            },
+            output,
             warnings,
             sources: std::mem::take(&mut self.read),
             populations,

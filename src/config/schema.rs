@@ -458,6 +458,8 @@ pub struct OutputDef {
     /// `"glb"` (one GLB per individual, the default) or `"pack"` (a crowd pack).
     #[serde(default)]
     pub format: Format,
+    /// The most individuals per pack part (default 50,000).
+    pub part_size: Option<Spanned<i64>>,
     /// Whom to express as meshes (default `"all"`).
     pub express: Option<Spanned<ExpressDef>>,
 }

@@ -7,7 +7,7 @@ use std::time::Instant;
 use rayon::prelude::*;
 
 use super::writer::{Part, node};
-use super::{Pack, part_count, part_path, part_range};
+use super::{Pack, Plan, part_path};
 use crate::build::{BuildOptions, BuildReport, details, progress_bar, worker_pool, write_manifest};
 use crate::claim::Claim;
 use crate::error::{Error, Result};
@@ -43,24 +43,25 @@ pub fn build_claimed(
     std::fs::remove_dir(&individuals).map_err(|e| Error::io("remove", &individuals, e))?;
     let count = lineage.pedigree.persons.len();
     let bar = progress_bar(options.progress, count as u64);
-    pool.install(|| -> Result<()> {
-        let pack = Pack::new(lineage, model, &family);
+    let plan = pool.install(|| -> Result<Plan> {
+        let part_size = options.part_size.unwrap_or(lineage.output.part_size);
+        let pack = Pack::new(lineage, model, &family, part_size);
         let mut bytes = Vec::new();
-        for k in 0..part_count(count) {
+        for (k, plan) in pack.plan.parts.iter().enumerate() {
             if options.shard.is_some_and(|s| !s.owns(k)) {
                 continue;
             }
-            let range = part_range(count, k);
-            let chunks: Vec<Vec<Formatted>> = range
-                .step_by(CHUNK)
-                .collect::<Vec<_>>()
-                .into_par_iter()
-                .map(|start| {
-                    let end = (start + CHUNK).min(part_range(count, k).end);
-                    (start..end)
-                        .map(|p| {
+            let share = pack.part(lineage, model, &family, k);
+            let chunks: Vec<Vec<Formatted>> = plan
+                .members
+                .par_chunks(CHUNK)
+                .map(|members| {
+                    members
+                        .iter()
+                        .map(|&p| {
+                            let p = p as usize;
                             let d = details(lineage, model, &family, p);
-                            let weights = pack.weights(lineage, model, &family, p);
+                            let weights = share.weights(lineage, model, &family, p);
                             let id = &lineage.pedigree.persons[p].id;
                             (d.colours, node(id, &weights, &d.extras))
                         })
@@ -72,26 +73,26 @@ pub fn build_claimed(
                 part.add(colours, text);
             }
             drop(chunks);
-            part.write(&model.topology, &pack.morphs, &pack.names, &mut bytes);
+            part.write(&model.topology, &share.morphs, &share.names, &mut bytes);
             staging.write(&part_path(k), &bytes)?;
             if let Some(b) = &bar {
                 b.inc(part.len() as u64);
             }
         }
-        Ok(())
+        Ok(pack.plan)
     })?;
     if let Some(b) = &bar {
         b.finish_and_clear();
     }
     let ids = (0..count).map(|p| (p, lineage.pedigree.persons[p].id.as_str()));
-    let mesh = |p: usize, _: &str| Some(part_path(p / super::PART_SIZE));
+    let mesh = |p: usize, _: &str| Some(part_path(plan.part_of(p)));
     write_manifest(lineage, &family, ids, &drawing, &staging, &mesh)?;
     staging.write(ZONES, &crate::viewer::zones_json(lineage, model))?;
     staging.write(STATE, &fingerprint::state(std::iter::empty()))?;
     let mut written = count;
     if let Some(s) = options.shard {
-        let parts: Vec<usize> = (0..part_count(count)).filter(|&k| s.owns(k)).collect();
-        written = parts.iter().map(|&k| part_range(count, k).len()).sum();
+        let parts: Vec<usize> = (0..plan.parts.len()).filter(|&k| s.owns(k)).collect();
+        written = parts.iter().map(|&k| plan.parts[k].members.len()).sum();
         let files: Vec<String> = parts.into_iter().map(part_path).collect();
         crate::shard::write_record(&staging, &lineage.name, lineage.seed, s, &files)?;
     }

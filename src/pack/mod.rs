@@ -1,21 +1,23 @@
 //! Crowd packs: a lineage as a few GLBs holding one shared base mesh, the
-//! morph targets spanning every individual, and one node per individual
-//! with its own morph `weights` (docs/pack.md).
+//! morph targets its individuals use, and one node per individual with its
+//! own morph `weights` (docs/pack.md).
 //!
 //! The decomposition of the expression model into targets is
 //! [`crate::mesh::model::morph`]; the GLB is written by [`writer`]. A pack
-//! is cut into parts of [`PART_SIZE`] individuals in lineage order
-//! (`pack/part-00000.glb`, ...): a GLB's length is a 32-bit number, and a
-//! part's nodes are held in memory while it is written, so memory stays
-//! bounded by a part whatever the number of individuals. Every part holds
-//! the same shared mesh and targets (those of the whole lineage), so a part
-//! can be loaded, and written by a shard, on its own.
+//! is cut into parts (`pack/part-00000.glb`, ...) of at most a lineage's
+//! `part_size` individuals ([`PART_SIZE`] unless it says otherwise): a GLB's
+//! length is a 32-bit number, and a part's nodes are held in memory while it
+//! is written, so memory stays bounded by a part whatever the number of
+//! individuals. Individuals are grouped into parts by body class
+//! ([`parts`]), and each part holds only the targets its individuals use,
+//! so that a node's weights stay short; any part loads, and is written by a
+//! shard, on its own.
 
 pub mod build;
+pub mod parts;
 pub mod writer;
 
 use std::collections::BTreeSet;
-use std::ops::Range;
 
 use rayon::prelude::*;
 
@@ -25,15 +27,43 @@ use crate::lineage::Lineage;
 use crate::mesh::model::Model;
 use crate::mesh::model::morph::{Key, Morphs};
 
-/// Individuals per pack GLB.
+pub use parts::{PartPlan, Plan};
+
+/// The most individuals per pack GLB, and the default.
 pub const PART_SIZE: usize = 50_000;
 
-/// The shared part of a lineage's pack: base mesh, targets and their names.
+/// The shared data of a lineage's pack: base mesh, every target anyone
+/// uses and their names, and how individuals are cut into parts.
 pub struct Pack {
-    /// Base mesh and targets.
+    /// Base mesh and every target of the lineage.
     pub morphs: Morphs,
     /// Target names, as written to `mesh.extras.targetNames`.
     pub names: Vec<String>,
+    /// The parts: whom each holds, and which targets.
+    pub plan: Plan,
+}
+
+/// One part's share of a pack: the base and its targets, their names.
+pub struct PartMorphs {
+    /// Base mesh and the part's targets, in key order.
+    pub morphs: Morphs,
+    /// Their names.
+    pub names: Vec<String>,
+}
+
+impl PartMorphs {
+    /// The dense weights of an individual of the part (one per target).
+    pub fn weights(
+        &self,
+        lineage: &Lineage,
+        model: &Model,
+        family: &Family,
+        person: usize,
+    ) -> Vec<f32> {
+        let terms = terms(lineage, model, family, person);
+        // A part's targets are every key its members use (`parts::cut`).
+        self.morphs.weights(&terms).unwrap_or_default()
+    }
 }
 
 /// An individual's morph terms (non-zero weights by key): a founder is its
@@ -48,52 +78,46 @@ pub fn terms(lineage: &Lineage, model: &Model, family: &Family, person: usize) -
 }
 
 impl Pack {
-    /// Builds the targets every individual of the lineage needs (and no
-    /// others), so that each part of the pack holds the same shared data.
-    pub fn new(lineage: &Lineage, model: &Model, family: &Family) -> Pack {
-        let everyone = 0..lineage.pedigree.persons.len();
-        let keys: BTreeSet<Key> = everyone
-            .into_par_iter()
-            .fold(BTreeSet::new, |mut set, p| {
-                set.extend(terms(lineage, model, family, p).into_iter().map(|(k, _)| k));
-                set
-            })
-            .reduce(BTreeSet::new, |mut a, b| {
-                a.extend(b);
-                a
-            });
-        let morphs = model.morphs(&keys);
+    /// Finds who uses which targets, builds those targets and plans the
+    /// parts of at most `part_size` individuals.
+    pub fn new(lineage: &Lineage, model: &Model, family: &Family, part_size: usize) -> Pack {
+        let (morphs, plan) = parts::plan(lineage, model, family, part_size);
         let names = morphs
             .targets
             .iter()
             .map(|t| model.morph_name(t.key, lineage))
             .collect();
-        Pack { morphs, names }
+        Pack {
+            morphs,
+            names,
+            plan,
+        }
     }
 
-    /// The dense weights of an individual (one per target).
-    pub fn weights(
-        &self,
-        lineage: &Lineage,
-        model: &Model,
-        family: &Family,
-        person: usize,
-    ) -> Vec<f32> {
-        let terms = terms(lineage, model, family, person);
-        // Every key of everyone was built in `new`.
-        self.morphs.weights(&terms).unwrap_or_default()
+    /// The share of part `k`: the base and exactly the targets its
+    /// individuals use.
+    pub fn part(&self, lineage: &Lineage, model: &Model, family: &Family, k: usize) -> PartMorphs {
+        let used: BTreeSet<Key> = self.plan.parts[k]
+            .members
+            .par_iter()
+            .fold(BTreeSet::new, |mut used, &p| {
+                let terms = terms(lineage, model, family, p as usize);
+                used.extend(terms.into_iter().map(|(key, _)| key));
+                used
+            })
+            .reduce(BTreeSet::new, |mut a, b| {
+                a.extend(b);
+                a
+            });
+        // Every key anyone uses has a target, in key order.
+        let targets: Vec<usize> = (0..self.morphs.targets.len())
+            .filter(|&t| used.contains(&self.morphs.targets[t].key))
+            .collect();
+        PartMorphs {
+            morphs: self.morphs.subset(&targets),
+            names: targets.iter().map(|&t| self.names[t].clone()).collect(),
+        }
     }
-}
-
-/// How many parts a pack of `individuals` has.
-pub fn part_count(individuals: usize) -> usize {
-    individuals.div_ceil(PART_SIZE).max(1)
-}
-
-/// The individuals (person indices, in lineage order) of part `k`.
-pub fn part_range(individuals: usize, k: usize) -> Range<usize> {
-    let start = (k * PART_SIZE).min(individuals);
-    start..(start + PART_SIZE).min(individuals)
 }
 
 /// Where part `k` goes, relative to the output folder.

@@ -3,7 +3,8 @@
 // --file-meshes) and from `kindred view --serve`. Everyone is an instance
 // of the part's mesh with the node's morph weights; the evaluated morphs
 // are checked against the GLBs of a `format = "glb"` run of the same
-// lineage. KINDRED_SCREENSHOTS=1 writes the screenshot for the docs
+// lineage; so are those of the same pack cut into parts of at most 4
+// (`--part-size 4`: 5 parts, each with targets of its own). KINDRED_SCREENSHOTS=1 writes the screenshot for the docs
 // (docs/viewer-crowd.png).
 import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
@@ -17,6 +18,7 @@ let dir;
 let pack;
 let glbs;
 let manifest;
+let parts;
 
 before(async () => {
   dir = scratch('crowd');
@@ -25,6 +27,9 @@ before(async () => {
   kindred('run', 'examples/case1.toml', '--pack', '--quiet', '--out', pack);
   kindred('view', pack, '--file-meshes');
   kindred('run', 'examples/case1.toml', '--quiet', '--out', glbs);
+  parts = path.join(dir, 'parts');
+  kindred('run', 'examples/case1.toml', '--part-size', '4', '--quiet', '--out', parts);
+  kindred('view', parts, '--file-meshes');
   manifest = JSON.parse(readFileSync(path.join(pack, 'manifest.json'), 'utf8'));
   browser = await launch();
 });
@@ -227,4 +232,40 @@ test('served pack page: clicking on the chart or on an instance shows that indiv
   } finally {
     server.stop();
   }
+});
+
+test('a pack of several parts: every instance has its own part\'s weights and evaluates to its GLB', async () => {
+  const cut = JSON.parse(readFileSync(path.join(parts, 'manifest.json'), 'utf8'));
+  const meshes = [...new Set(cut.individuals.map((e) => e.mesh))];
+  assert.ok(meshes.length >= 5, `${meshes.length} parts`);
+  const nodes = new Map();
+  const targets = new Set();
+  for (const mesh of meshes) {
+    const { json } = glb(path.join(parts, mesh));
+    targets.add(json.meshes[0].extras.targetNames.length);
+    for (const node of json.nodes) nodes.set(node.name, node.weights);
+  }
+  assert.ok(targets.size > 1, `parts hold targets of their own: ${[...targets]}`);
+  const { page, errors } = await openPage(browser, pathToFileURL(path.join(parts, 'index.html')).href);
+  await crowdReady(page);
+  assert.equal(await page.evaluate(() => window.kindredViewer.crowd.instances), cut.individuals.length);
+  let worst = 0;
+  for (const e of cut.individuals) {
+    const got = await page.evaluate((id) => window.kindredViewer.crowd.weights(id), e.id);
+    assert.deepEqual(got, nodes.get(e.id).map(Math.fround), `${e.id}'s instance weights`);
+    const want = glbPositions(path.join(glbs, 'individuals', `${e.id}.glb`));
+    const shader = await page.evaluate((id) => window.kindredViewer.crowd.emulated(id), e.id);
+    const cpu = await page.evaluate((id) => window.kindredViewer.crowd.evaluated(id), e.id);
+    const d = diagonal(want);
+    worst = Math.max(worst, maxError(cpu, want) / d,
+      maxError(shader.positions, shader.ids.flatMap((v) => want.slice(3 * v, 3 * v + 3))) / d);
+  }
+  console.log(`# ${meshes.length} parts: worst vertex error / bbox diagonal ${worst.toExponential(2)}`);
+  assert.ok(worst <= 1e-5, `worst: ${worst}`);
+  const stats = await canvasStats(page, '#crowd canvas');
+  assert.ok(stats.painted > stats.total * 0.1, `the crowd is drawn: ${stats.painted}/${stats.total} pixels`);
+  await page.click('#chart g.person[data-id="nia"]');
+  await shown(page, 'nia');
+  assert.deepEqual(errors, []);
+  await page.close();
 });

@@ -13,7 +13,7 @@ use kindred::lineage::Lineage;
 use kindred::mesh::MeshFile;
 use kindred::mesh::assets::{load_assets, model};
 use kindred::mesh::regions::bounding_diagonal;
-use kindred::pack::{Pack, terms};
+use kindred::pack::{PART_SIZE, Pack, terms};
 use serde_json::Value;
 
 use crate::support::{kindred, lineage_str, read, root};
@@ -71,9 +71,21 @@ fn displaced(founder: &MeshFile, k: usize) -> MeshFile {
     m
 }
 
-/// Evaluates everyone from the pack and compares with `express` (or the
-/// founder's own mesh).
-fn compare(l: &Lineage, stress: bool) -> (Worst, usize) {
+/// What [`compare`] found besides the deviations.
+#[derive(Debug)]
+struct Shape {
+    /// Targets of the lineage.
+    targets: usize,
+    /// Parts, and the most targets one part holds.
+    parts: usize,
+    widest: usize,
+}
+
+/// Evaluates everyone from the part of the pack that holds it and compares
+/// with `express` (or the founder's own mesh); checks that the parts hold
+/// everyone once, at most `part_size` each, and exactly the targets their
+/// individuals use.
+fn compare(l: &Lineage, stress: bool, part_size: usize) -> (Worst, Shape) {
     let mut assets = load_assets(l).unwrap_or_else(|p| panic!("{:?}", p[0].problem));
     if stress {
         assets.meshes = assets
@@ -85,49 +97,80 @@ fn compare(l: &Lineage, stress: bool) -> (Worst, usize) {
     }
     let m = model(l, &assets).unwrap_or_else(|e| panic!("model: {e}"));
     let family = l.breed();
-    let pack = Pack::new(l, &m, &family);
+    let pack = Pack::new(l, &m, &family, part_size);
     let diagonal = bounding_diagonal(m.average(kindred::genetics::Sex::Female));
     let (mut pos, mut nor, mut ep, mut en) = (Vec::new(), Vec::new(), Vec::new(), Vec::new());
     let mut worst = Worst::default();
     let (mut sum_degrees, mut off, mut seen) = (0f64, 0u64, 0u64);
-    for p in 0..l.pedigree.persons.len() {
-        let weights = pack
-            .morphs
-            .weights(&terms(l, &m, &family, p))
-            .expect("every key has a target");
-        pack.morphs.evaluate(&weights, &mut ep, &mut en);
-        let (want_p, want_n): (&[Vec3], &[Vec3]) = if l.pedigree.is_founder(p) {
-            m.founder(p)
-        } else {
-            let ph = kindred::describe::express(l, &family.genotypes[p]);
-            m.express(ph.sex, &ph.shapes, &l.alleles, &mut pos, &mut nor);
-            (&pos, &nor)
-        };
-        for (a, b) in ep.iter().zip(want_p) {
-            worst.position = worst.position.max(a.distance(*b) / diagonal);
+    let mut held = vec![0usize; l.pedigree.persons.len()];
+    let mut widest = 0;
+    for (k, plan) in pack.plan.parts.iter().enumerate() {
+        assert!(
+            !plan.members.is_empty() && plan.members.len() <= part_size,
+            "part {k}: {} individuals, at most {part_size}",
+            plan.members.len()
+        );
+        assert!(plan.members.is_sorted(), "part {k}: nodes in lineage order");
+        let part = pack.part(l, &m, &family, k);
+        widest = widest.max(part.morphs.targets.len());
+        let mut used = std::collections::BTreeSet::new();
+        for &p in &plan.members {
+            let p = p as usize;
+            held[p] += 1;
+            assert_eq!(pack.plan.part_of(p), k, "person {p}'s part");
+            let terms = terms(l, &m, &family, p);
+            used.extend(terms.iter().map(|t| t.0));
+            let weights = part
+                .morphs
+                .weights(&terms)
+                .expect("the part has every key its individuals use");
+            part.morphs.evaluate(&weights, &mut ep, &mut en);
+            let (want_p, want_n): (&[Vec3], &[Vec3]) = if l.pedigree.is_founder(p) {
+                m.founder(p)
+            } else {
+                let ph = kindred::describe::express(l, &family.genotypes[p]);
+                m.express(ph.sex, &ph.shapes, &l.alleles, &mut pos, &mut nor);
+                (&pos, &nor)
+            };
+            for (a, b) in ep.iter().zip(want_p) {
+                worst.position = worst.position.max(a.distance(*b) / diagonal);
+            }
+            for (a, b) in en.iter().zip(want_n) {
+                assert!(
+                    a.is_finite() && b.is_finite(),
+                    "normal of person {p}: pack {a}, expressed {b}"
+                );
+                let cos = a.dot(*b).clamp(-1.0, 1.0);
+                worst.normal = worst.normal.max(1.0 - cos);
+                let degrees = f64::from(cos).acos().to_degrees();
+                sum_degrees += degrees;
+                off += u64::from(degrees > 5.0);
+                seen += 1;
+            }
         }
-        for (a, b) in en.iter().zip(want_n) {
-            assert!(
-                a.is_finite() && b.is_finite(),
-                "normal of person {p}: pack {a}, expressed {b}"
-            );
-            let cos = a.dot(*b).clamp(-1.0, 1.0);
-            worst.normal = worst.normal.max(1.0 - cos);
-            let degrees = f64::from(cos).acos().to_degrees();
-            sum_degrees += degrees;
-            off += u64::from(degrees > 5.0);
-            seen += 1;
-        }
+        let keys: Vec<_> = part.morphs.targets.iter().map(|t| t.key).collect();
+        assert_eq!(
+            keys,
+            used.into_iter().collect::<Vec<_>>(),
+            "part {k} holds exactly the targets its individuals use"
+        );
     }
+    assert!(held.iter().all(|&h| h == 1), "everyone in exactly one part");
     worst.off_5_degrees = off as f64 / seen as f64;
     worst.mean_degrees = sum_degrees / seen as f64;
-    (worst, pack.morphs.targets.len())
+    let shape = Shape {
+        targets: pack.morphs.targets.len(),
+        parts: pack.plan.parts.len(),
+        widest,
+    };
+    (worst, shape)
 }
 
 fn check(relative: &str, mode: &str, normals: &str, stress: bool) -> Worst {
     let l = variant(relative, mode, normals);
-    let (worst, targets) = compare(&l, stress);
-    eprintln!("{relative} {mode} {normals} stress={stress}: {targets} targets, {worst:?}");
+    let (worst, shape) = compare(&l, stress, PART_SIZE);
+    eprintln!("{relative} {mode} {normals} stress={stress}: {shape:?}, {worst:?}");
+    assert_eq!(shape.parts, 1, "a small lineage is one part");
     assert!(
         worst.position <= TOLERANCE,
         "{relative} ({mode}, {normals}): a pack position is {} of the diagonal off its expression",
@@ -185,14 +228,32 @@ fn pack_equals_expression_over_a_generated_lineage_with_incomplete_dominance() {
         "the generated lineage mixes alleles"
     );
     let l = kindred::config::load(&file).unwrap_or_else(|e| panic!("{e}"));
-    let (worst, targets) = compare(&l, false);
-    eprintln!("generated n1200: {targets} targets, {worst:?}");
-    assert!(targets > 300, "many (body, allele) pairs occur: {targets}");
+    let (worst, shape) = compare(&l, false, PART_SIZE);
+    eprintln!("generated n1200: {shape:?}, {worst:?}");
+    assert!(
+        shape.targets > 300,
+        "many (body, allele) pairs occur: {shape:?}"
+    );
     assert!(worst.position <= TOLERANCE, "{worst:?}");
     assert!(
         worst.mean_degrees < 0.5 && worst.off_5_degrees < 0.02,
         "{worst:?}"
     );
+}
+
+#[test]
+fn parts_taken_class_by_class_hold_only_their_targets_and_stay_exact() {
+    // Parts of at most 4: case2's individuals go into several parts, body
+    // class by body class, each holding only what its individuals use.
+    let l = variant("examples/case2.toml", "region", "recompute");
+    let (worst, shape) = compare(&l, false, 4);
+    eprintln!("case2 in parts of 4: {shape:?}, {worst:?}");
+    assert!(shape.parts >= l.pedigree.persons.len() / 4, "{shape:?}");
+    assert!(
+        shape.widest < shape.targets,
+        "no part holds every target: {shape:?}"
+    );
+    assert!(worst.position <= TOLERANCE, "{worst:?}");
 }
 
 #[test]
@@ -233,26 +294,35 @@ fn evaluate_node(node: &gltf::Node<'_>, buffers: &[gltf::buffer::Data]) -> Vec<V
 #[test]
 fn packs_written_by_run_equal_the_individual_glbs_and_pass_the_validator() {
     let dir = tempfile::tempdir().expect("tempdir");
-    for case in ["case1", "case2"] {
+    // case2 also in parts of at most 5 individuals, taken class by class.
+    for (case, part_size) in [("case1", None), ("case2", None), ("case2", Some("5"))] {
         let lineage = format!("examples/{case}.toml");
         let glbs = dir.path().join(format!("{case}-glb"));
-        let packed = dir.path().join(format!("{case}-pack"));
-        let r = kindred(&[
-            "run",
-            &lineage,
-            "--quiet",
-            "--out",
-            glbs.to_str().expect("utf-8"),
-        ]);
-        assert_eq!(r.code, 0, "{}", r.stderr);
-        let r = kindred(&[
+        let packed = dir
+            .path()
+            .join(format!("{case}-pack-{}", part_size.unwrap_or("all")));
+        if !glbs.exists() {
+            let r = kindred(&[
+                "run",
+                &lineage,
+                "--quiet",
+                "--out",
+                glbs.to_str().expect("utf-8"),
+            ]);
+            assert_eq!(r.code, 0, "{}", r.stderr);
+        }
+        let mut args = vec![
             "run",
             &lineage,
             "--quiet",
             "--pack",
             "--out",
             packed.to_str().expect("utf-8"),
-        ]);
+        ];
+        if let Some(n) = part_size {
+            args.extend(["--part-size", n]);
+        }
+        let r = kindred(&args);
         assert_eq!(r.code, 0, "{}", r.stderr);
         assert!(
             !packed.join("individuals").exists(),
@@ -264,41 +334,79 @@ fn packs_written_by_run_equal_the_individual_glbs_and_pass_the_validator() {
         )
         .expect("manifest JSON");
         let people = manifest["individuals"].as_array().expect("individuals");
-        let file = packed.join("pack/part-00000.glb");
-        let bytes = std::fs::read(&file).expect("pack");
-        let (doc, buffers, _) = gltf::import_slice(&bytes).expect("the pack reads back");
-        let nodes: Vec<gltf::Node<'_>> = doc.nodes().collect();
-        assert_eq!(nodes.len(), people.len(), "one node per individual");
-        let names = doc
-            .meshes()
-            .next()
-            .and_then(|m| m.extras().as_ref().map(|e| e.get().to_string()));
-        assert!(names.is_some_and(|n| n.contains("targetNames") && n.contains("\"male\"")));
-
+        // Each part's people, in manifest (lineage) order.
+        let mut parts: std::collections::BTreeMap<&str, Vec<&Value>> = Default::default();
+        for person in people {
+            parts
+                .entry(person["mesh"].as_str().expect("mesh"))
+                .or_default()
+                .push(person);
+        }
+        let max = part_size.map_or(usize::MAX, |n| n.parse().expect("number"));
+        if part_size.is_none() {
+            assert_eq!(
+                parts.keys().copied().collect::<Vec<_>>(),
+                ["pack/part-00000.glb"]
+            );
+        } else {
+            assert!(
+                parts.len() >= people.len().div_ceil(max),
+                "{} parts",
+                parts.len()
+            );
+        }
         let mut worst = 0f32;
-        for (node, person) in nodes.iter().zip(people) {
-            let id = person["id"].as_str().expect("id");
-            assert_eq!(node.name(), Some(id), "nodes in manifest order");
-            assert_eq!(person["mesh"], "pack/part-00000.glb");
-            let extras: Value = serde_json::from_str(node.extras().as_ref().expect("extras").get())
-                .expect("extras JSON");
-            assert_eq!(extras["kindred"]["id"], id);
-            let own = kindred::mesh::glb::read_file(&glbs.join(format!("individuals/{id}.glb")))
-                .expect("its own GLB");
-            let diagonal = bounding_diagonal(&own.positions);
-            let evaluated = evaluate_node(node, &buffers);
-            assert_eq!(evaluated.len(), own.positions.len());
-            for (a, b) in evaluated.iter().zip(&own.positions) {
-                worst = worst.max(a.distance(*b) / diagonal);
+        for (k, (mesh, members)) in parts.iter().enumerate() {
+            assert_eq!(
+                *mesh,
+                format!("pack/part-{k:05}.glb"),
+                "parts numbered from 0"
+            );
+            assert!(
+                members.len() <= max,
+                "{mesh}: {} individuals",
+                members.len()
+            );
+            let file = packed.join(mesh);
+            let bytes = std::fs::read(&file).expect("pack");
+            let (doc, buffers, _) = gltf::import_slice(&bytes).expect("the pack reads back");
+            let nodes: Vec<gltf::Node<'_>> = doc.nodes().collect();
+            assert_eq!(
+                nodes.len(),
+                members.len(),
+                "{mesh}: one node per individual"
+            );
+            let names = doc
+                .meshes()
+                .next()
+                .and_then(|m| m.extras().as_ref().map(|e| e.get().to_string()));
+            assert!(names.is_some_and(|n| n.contains("targetNames") && n.contains("body:")));
+            for (node, person) in nodes.iter().zip(members) {
+                let id = person["id"].as_str().expect("id");
+                assert_eq!(node.name(), Some(id), "nodes in manifest order");
+                let extras: Value =
+                    serde_json::from_str(node.extras().as_ref().expect("extras").get())
+                        .expect("extras JSON");
+                assert_eq!(extras["kindred"]["id"], id);
+                let own =
+                    kindred::mesh::glb::read_file(&glbs.join(format!("individuals/{id}.glb")))
+                        .expect("its own GLB");
+                let diagonal = bounding_diagonal(&own.positions);
+                let evaluated = evaluate_node(node, &buffers);
+                assert_eq!(evaluated.len(), own.positions.len());
+                for (a, b) in evaluated.iter().zip(&own.positions) {
+                    worst = worst.max(a.distance(*b) / diagonal);
+                }
             }
+            validate(&file);
+            three_js(&file, &glbs.join("individuals"), members.len());
         }
         eprintln!(
-            "{case}: pack {} bytes, worst deviation {worst:e} of the diagonal",
-            bytes.len()
+            "{case} (parts of {}): {} parts, worst deviation {worst:e} of the diagonal",
+            part_size.unwrap_or("50000"),
+            parts.len()
         );
         assert!(worst <= TOLERANCE, "{case}: {worst}");
-        validate(&file);
-        three_js(&file, &glbs.join("individuals"), people.len());
     }
 }
 
@@ -349,7 +457,7 @@ fn output_format_pack_in_the_lineage_writes_a_pack() {
         read("examples/case1.toml")
     );
     let l = lineage_str("examples/case1.toml", &text);
-    assert_eq!(l.output_format, kindred::lineage::OutputFormat::Pack);
+    assert_eq!(l.output.format, kindred::lineage::OutputFormat::Pack);
     let dir = tempfile::tempdir().expect("tempdir");
     let out = dir.path().join("out");
     let options = kindred::build::BuildOptions {

@@ -88,6 +88,13 @@ fn merging_shards_of_a_pack_equals_the_unsharded_run() {
 }
 
 #[test]
+fn merging_shards_of_a_pack_in_parts_of_4_equals_the_unsharded_run() {
+    // case1's 19 individuals in 5 parts taken body class by body class,
+    // so that the 3 shards share several parts.
+    sharded(&["--pack", "--part-size", "4"], 3);
+}
+
+#[test]
 fn a_killed_shard_is_refused_by_merge_until_it_is_re_run_alone() {
     let dir = tempfile::tempdir().expect("tempdir");
     let full = dir.path().join("full");

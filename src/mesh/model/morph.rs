@@ -150,6 +150,16 @@ impl Morphs {
         Ok(out)
     }
 
+    /// The same base with only the targets at `indices` (increasing): the
+    /// share of a lineage's targets one pack part holds.
+    pub fn subset(&self, indices: &[usize]) -> Morphs {
+        Morphs {
+            base: self.base.clone(),
+            base_normals: self.base_normals.clone(),
+            targets: indices.iter().map(|&i| self.targets[i].clone()).collect(),
+        }
+    }
+
     /// Evaluates a mesh as an engine does: `base + Σ weight × target`, and
     /// the normals likewise, normalised.
     pub fn evaluate(&self, weights: &[f32], positions: &mut Vec<Vec3>, normals: &mut Vec<Vec3>) {

@@ -152,6 +152,7 @@ corpus! {
     escape_average => LINEAGE,
     escape_weight_map_in_regions_file => LINEAGE,
     limit_meioses => LINEAGE,
+    limit_part_size => LINEAGE,
     limit_id_length => LINEAGE,
     bad_id_characters => LINEAGE,
     limit_seed => LINEAGE,
