@@ -21,7 +21,7 @@ use crate::error::{Error, Problem, Result};
 use crate::fingerprint::{self, IndividualInputs, STATE};
 use crate::genetics::expression::Phenotype;
 use crate::genetics::family::Family;
-use crate::layout::{Layout, connectors_json, lay_out};
+use crate::layout::{Layout, connector_entries, lay_out};
 use crate::lineage::Lineage;
 use crate::manifest::{self, Individual, MANIFEST, ManifestWriter, mesh_path};
 use crate::mesh::colours::material_colours;
@@ -351,6 +351,6 @@ pub(crate) fn write_manifest<'a>(
     }
     writer.finish(
         &manifest::couples(pedigree),
-        &connectors_json(pedigree, &drawing.connectors),
+        connector_entries(pedigree, &drawing.connectors),
     )
 }

@@ -1,7 +1,7 @@
 //! The connectors of a laid-out pedigree: marriage lines, descent lines,
 //! sibship bars at their own heights, and drops (see [`super`]).
 
-use serde_json::{Value, json};
+use serde::Serialize;
 
 use super::measure::crossings_among;
 use super::{CLEARANCE, Connector, EPS, Kind};
@@ -177,26 +177,36 @@ fn permutations(v: &mut [usize], k: usize, f: &mut dyn FnMut(&[usize])) {
     }
 }
 
-/// The connectors as the manifest's `"connectors"`: people by id, so that
-/// every renderer (kindred_tree.py, the chart, the viewer) draws the same
-/// segments.
-pub fn connectors_json(pedigree: &Pedigree, connectors: &[Connector]) -> Value {
+/// One connector as the manifest's `"connectors"` list it: people by id,
+/// so that every renderer (kindred_tree.py, the chart, the viewer) draws
+/// the same segments.
+#[derive(Serialize)]
+pub struct ConnectorEntry<'a> {
+    kind: Kind,
+    father: &'a str,
+    mother: &'a str,
+    from: [f64; 2],
+    to: [f64; 2],
+    #[serde(skip_serializing_if = "Option::is_none")]
+    child: Option<&'a str>,
+}
+
+/// The connectors as the manifest lists them, one at a time (a million
+/// people have millions of segments: they are streamed, not built).
+pub fn connector_entries<'a>(
+    pedigree: &'a Pedigree,
+    connectors: &'a [Connector],
+) -> impl Iterator<Item = ConnectorEntry<'a>> + 'a {
     let id = |p: usize| pedigree.persons[p].id.as_str();
-    connectors
-        .iter()
-        .map(|s| {
-            let c = &pedigree.couples[s.couple];
-            let mut v = json!({
-                "kind": s.kind,
-                "father": id(c.father),
-                "mother": id(c.mother),
-                "from": s.from,
-                "to": s.to,
-            });
-            if let (Some(child), Some(map)) = (s.child, v.as_object_mut()) {
-                map.insert("child".into(), json!(id(child)));
-            }
-            v
-        })
-        .collect()
+    connectors.iter().map(move |s| {
+        let c = &pedigree.couples[s.couple];
+        ConnectorEntry {
+            kind: s.kind,
+            father: id(c.father),
+            mother: id(c.mother),
+            from: s.from,
+            to: s.to,
+            child: s.child.map(id),
+        }
+    })
 }

@@ -537,7 +537,7 @@ fn isotonic(wish: &[(usize, f64, f64)], gaps: &[Gap]) -> Vec<f64> {
 mod connect;
 mod measure;
 
-pub use connect::{connectors, connectors_json};
+pub use connect::{ConnectorEntry, connector_entries, connectors};
 pub use measure::{Quality, measure};
 
 #[cfg(test)]

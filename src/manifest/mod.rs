@@ -151,13 +151,23 @@ impl<'a> ManifestWriter<'a> {
     }
 
     /// Writes the couples and the connectors and closes the file.
-    pub fn finish(mut self, couples: &[CoupleEntry], connectors: &Value) -> Result<()> {
+    pub fn finish(
+        mut self,
+        couples: &[CoupleEntry],
+        connectors: impl Iterator<Item = impl Serialize>,
+    ) -> Result<()> {
         let couples = serde_json::to_string(couples)
             .map_err(|e| Error::System(format!("cannot encode the couples: {e}")))?;
-        self.raw(
-            format!("\n  ],\n  \"couples\": {couples},\n  \"connectors\": {connectors}\n}}\n")
-                .as_bytes(),
-        )?;
+        self.raw(format!("\n  ],\n  \"couples\": {couples},\n  \"connectors\": [").as_bytes())?;
+        for (i, connector) in connectors.enumerate() {
+            if i > 0 {
+                self.raw(b",")?;
+            }
+            let path = self.path;
+            serde_json::to_writer(&mut self.out, &connector)
+                .map_err(|e| Error::io("write", path, e.into()))?;
+        }
+        self.raw(b"]\n}\n")?;
         let path = self.path;
         self.out.flush().map_err(|e| Error::io("write", path, e))
     }

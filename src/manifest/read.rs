@@ -68,7 +68,7 @@ pub struct Entry {
     pub origin: BTreeMap<String, String>,
 }
 
-/// One connector segment, as [`crate::layout::connectors_json`] writes it.
+/// One connector segment, as [`crate::layout::ConnectorEntry`] writes it.
 #[derive(Debug, Deserialize)]
 pub struct Segment {
     /// `marriage`, `descent`, `sibship` or `drop`.
