@@ -2,7 +2,7 @@
 """Runs a kindred lineage on a Ray cluster: one task per shard, then a merge.
 
 Usage:
-  scripts/ray_run.py LINEAGE --out DIR --shards N [--pack] [--kindred PATH]
+  scripts/ray_run.py LINEAGE --out DIR --shards N [--pack] [--part-size S] [--kindred PATH]
                      [--address ADDR] [--num-cpus C] [--kill-shard K]
 
 Each task runs `kindred run LINEAGE --shard K/N --out DIR.shards/shard-K`
@@ -34,8 +34,9 @@ ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 
 
 @ray.remote(max_retries=3)
-def shard_task(kindred, lineage, k, n, out, pack, kill_marker):
-    """Writes shard k of n into `out`; returns (k, attempt number)."""
+def shard_task(kindred, lineage, k, n, out, run_args, kill_marker):
+    """Writes shard k of n into `out` (`run_args`: the output format flags);
+    returns (k, attempt number)."""
     attempts_file = out + ".attempts"
     attempt = 1
     if os.path.exists(attempts_file):
@@ -44,8 +45,7 @@ def shard_task(kindred, lineage, k, n, out, pack, kill_marker):
     with open(attempts_file, "w") as f:
         f.write(str(attempt))
     cmd = [kindred, "run", lineage, "--quiet", "--shard", f"{k}/{n}", "--out", out]
-    if pack:
-        cmd.append("--pack")
+    cmd.extend(run_args)
     if kill_marker and not os.path.exists(kill_marker):
         # First attempt of the shard under test: kindred dies mid-write (a
         # timed kill would often come after a small shard had finished),
@@ -69,6 +69,9 @@ def main(argv):
     parser.add_argument("--out", required=True)
     parser.add_argument("--shards", type=int, required=True)
     parser.add_argument("--pack", action="store_true")
+    parser.add_argument("--part-size", type=int, default=None,
+                        help="at most S individuals per pack part (implies --pack); "
+                             "a shard writes whole parts, so give at least as many parts as shards")
     parser.add_argument("--kindred", default=os.path.join(ROOT, "target/release/kindred"))
     parser.add_argument("--address", default=None)
     parser.add_argument("--num-cpus", type=int, default=2)
@@ -97,9 +100,12 @@ def main(argv):
         kill_marker = dirs[args.kill_shard] + ".killed"
         if os.path.exists(kill_marker):
             os.remove(kill_marker)
+    run_args = ["--pack"] if args.pack else []
+    if args.part_size is not None:
+        run_args = ["--part-size", str(args.part_size)]
     tasks = [
         shard_task.remote(
-            kindred, lineage, k, args.shards, dirs[k], args.pack,
+            kindred, lineage, k, args.shards, dirs[k], run_args,
             kill_marker if k == args.kill_shard else None,
         )
         for k in range(args.shards)

@@ -471,6 +471,31 @@ fn output_format_pack_in_the_lineage_writes_a_pack() {
 }
 
 #[test]
+fn output_part_size_in_the_lineage_cuts_the_pack_and_the_cli_overrides_it() {
+    let text = format!(
+        "{}\n[output]\nformat = \"pack\"\npart_size = 4\n",
+        read("examples/case1.toml")
+    );
+    let l = lineage_str("examples/case1.toml", &text);
+    assert_eq!(l.output.part_size, 4);
+    let dir = tempfile::tempdir().expect("tempdir");
+    let parts = |options: &kindred::build::BuildOptions| {
+        kindred::commands::run_lineage(&l, options).expect("runs");
+        std::fs::read_dir(options.out.join("pack"))
+            .expect("pack folder")
+            .count()
+    };
+    let mut options = kindred::build::BuildOptions {
+        out: dir.path().join("out"),
+        ..Default::default()
+    };
+    // 19 individuals, at most 4 a part.
+    assert!(parts(&options) >= 5);
+    options.part_size = Some(50_000);
+    assert_eq!(parts(&options), 1, "the run's part size wins");
+}
+
+#[test]
 fn a_bad_output_format_names_the_field_and_the_choices() {
     let text = format!(
         "{}\n[output]\nformat = \"gif\"\n",

@@ -43,12 +43,15 @@ def sharded_on_ray(tmp_path, extra):
     assert sorted(a) == sorted(b)
     for name in a:
         assert a[name] == b[name], f"{name} differs"
-    return len(a)
+    return a
 
 
 def test_ray_shards_with_a_killed_task_merge_to_the_unsharded_run(tmp_path):
-    assert sharded_on_ray(tmp_path, []) > 20
+    assert len(sharded_on_ray(tmp_path, [])) > 20
 
 
 def test_ray_shards_of_a_pack_merge_to_the_unsharded_pack(tmp_path):
-    assert sharded_on_ray(tmp_path, ["--pack"]) >= 4
+    # Parts of at most 6 individuals: every one of the 4 shards writes parts.
+    output = sharded_on_ray(tmp_path, ["--part-size", "6"])
+    parts = [name for name in output if name.startswith("pack/part-")]
+    assert len(parts) >= 4, parts
