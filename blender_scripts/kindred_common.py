@@ -5,7 +5,11 @@ it loads in any Python.
 What lives here (one copy each):
   * script_args(): a script's own arguments (after "--" under Blender);
   * the GLB reader: check_glb_file() (header and length only), read_glb()
-    (JSON and BIN chunks), accessor() (numpy) and accessor_bytes();
+    (JSON and BIN chunks), accessor() (numpy, sparse accessors included) and
+    accessor_bytes();
+  * crowd packs: PackPart (one pack/part-NNNNN.glb read once) and
+    pack_object(), which makes one individual of a part a Blender object
+    with shape keys (bpy is passed in, never imported here);
   * the glTF exporter options for founders (gltf_export_options()) and
     operator keyword filtering (filter_op_kwargs()) that drops options an
     older or newer Blender does not have;
@@ -128,20 +132,35 @@ def accessor_bytes(doc, binchunk, index):
 
 def accessor(doc, binchunk, index):
     """An accessor as a numpy array (count x components, or count), honouring
-    byteStride."""
+    byteStride and sparse substitution (a sparse accessor without a buffer
+    view is zeros but at its listed indices)."""
     import numpy as np
     acc = doc["accessors"][index]
-    bv = doc["bufferViews"][acc["bufferView"]]
     dt = np.dtype(COMPONENT_NUMPY[acc["componentType"]])
     n = NCOMP[acc["type"]]
-    start = bv.get("byteOffset", 0) + acc.get("byteOffset", 0)
-    stride = bv.get("byteStride", dt.itemsize * n)
-    if stride == dt.itemsize * n:
-        arr = np.frombuffer(binchunk, dtype=dt, count=acc["count"] * n, offset=start)
-        return arr.reshape(acc["count"], n) if n > 1 else arr
-    rows = [np.frombuffer(binchunk, dtype=dt, count=n, offset=start + i * stride)
-            for i in range(acc["count"])]
-    return np.array(rows)
+    shape = (acc["count"], n) if n > 1 else (acc["count"],)
+    if "bufferView" not in acc:
+        arr = np.zeros(shape, dtype=dt)
+    else:
+        bv = doc["bufferViews"][acc["bufferView"]]
+        start = bv.get("byteOffset", 0) + acc.get("byteOffset", 0)
+        stride = bv.get("byteStride", dt.itemsize * n)
+        if stride == dt.itemsize * n:
+            arr = np.frombuffer(binchunk, dtype=dt, count=acc["count"] * n, offset=start).reshape(shape)
+        else:
+            arr = np.array([np.frombuffer(binchunk, dtype=dt, count=n, offset=start + i * stride)
+                            for i in range(acc["count"])]).reshape(shape)
+    sparse = acc.get("sparse")
+    if sparse:
+        def view(part, dtype, count):
+            bv = doc["bufferViews"][part["bufferView"]]
+            return np.frombuffer(binchunk, dtype=dtype, count=count,
+                                 offset=bv.get("byteOffset", 0) + part.get("byteOffset", 0))
+        k = sparse["count"]
+        idx = view(sparse["indices"], np.dtype(COMPONENT_NUMPY[sparse["indices"]["componentType"]]), k)
+        arr = np.array(arr)  # writable
+        arr[idx.astype(np.int64)] = view(sparse["values"], dt, k * n).reshape((k, n) if n > 1 else (k,))
+    return arr
 
 
 def glb_positions(doc, binchunk, mesh=0):
@@ -155,6 +174,146 @@ def glb_vertex_count(doc):
     """Sum of the POSITION counts of every primitive of every mesh."""
     return sum(doc["accessors"][p["attributes"]["POSITION"]]["count"]
                for m in doc.get("meshes", []) for p in m["primitives"])
+
+
+# --------------------------------------------------------------------------
+# Crowd packs (docs/pack.md)
+
+
+def is_pack_mesh(relative):
+    """Whether a manifest's `mesh` names a crowd-pack part, not a GLB of its own."""
+    return relative.replace("\\", "/").startswith("pack/")
+
+
+def to_blender(points):
+    """glTF Y-up to Blender Z-up, as Blender's glTF importer: (x, -z, y)."""
+    import numpy as np
+    return np.stack([points[:, 0], -points[:, 2], points[:, 1]], axis=1)
+
+
+class PackPart:
+    """One part of a crowd pack, read once: the base mesh (the first mesh's
+    primitives, concatenated), its triangles and their primitive, the
+    target names, the nodes by name, and each target's position deltas
+    (decoded on first use: a node uses a few of many)."""
+
+    def __init__(self, path):
+        import numpy as np
+        self.path = path
+        self.doc, self.bin = read_glb(path)
+        meshes = self.doc.get("meshes") or []
+        if not meshes or not self.doc.get("nodes"):
+            raise GlbError("%s: not a kindred pack part (no meshes or nodes)" % path)
+        self.names = (meshes[0].get("extras") or {}).get("targetNames", [])
+        self.primitives = meshes[0]["primitives"]
+        self.base = np.concatenate([accessor(self.doc, self.bin, p["attributes"]["POSITION"])
+                                    for p in self.primitives]).astype(np.float32)
+        faces, owner, start = [], [], 0
+        for k, p in enumerate(self.primitives):
+            tris = accessor(self.doc, self.bin, p["indices"]).reshape(-1, 3).astype(np.int64) + start
+            faces.append(tris)
+            owner.append(np.full(len(tris), k, dtype=np.int32))
+            start += self.doc["accessors"][p["attributes"]["POSITION"]]["count"]
+        self.faces = np.concatenate(faces)
+        self.face_primitive = np.concatenate(owner)
+        self.nodes = {n.get("name", "node %d" % i): n for i, n in enumerate(self.doc["nodes"])}
+        self.base_normals = None
+        if all("NORMAL" in p["attributes"] for p in self.primitives):
+            self.base_normals = np.concatenate([accessor(self.doc, self.bin, p["attributes"]["NORMAL"])
+                                                for p in self.primitives]).astype(np.float32)
+        self._deltas = {}
+        self._materials = {}
+
+    def delta(self, t, attribute="POSITION"):
+        """Target t's deltas of `attribute` (POSITION or NORMAL), all
+        primitives concatenated (None when a primitive has none)."""
+        import numpy as np
+        if (t, attribute) not in self._deltas:
+            targets = [p["targets"][t] for p in self.primitives]
+            self._deltas[t, attribute] = None if any(attribute not in x for x in targets) else \
+                np.concatenate([accessor(self.doc, self.bin, x[attribute]) for x in targets])
+        return self._deltas[t, attribute]
+
+    def normals(self, name):
+        """A node's normals as the pack gives them (base + sum of weight x
+        normal target, normalised), or None without normals."""
+        import numpy as np
+        if self.base_normals is None:
+            return None
+        out = self.base_normals.astype(np.float64)
+        for t, w in enumerate(self.nodes[name].get("weights", [])):
+            d = self.delta(t, "NORMAL") if w else None
+            if d is not None:
+                out += w * d
+        length = np.linalg.norm(out, axis=1, keepdims=True)
+        return (out / np.where(length > 0, length, 1)).astype(np.float32)
+
+    def material(self, bpy, index):
+        """A Blender material for glTF material `index` (its name and base
+        colour), made once per part."""
+        if index not in self._materials:
+            gm = self.doc.get("materials", [])[index]
+            mat = bpy.data.materials.new(gm.get("name") or "material %d" % index)
+            pbr = gm.get("pbrMetallicRoughness") or {}
+            rgba = tuple(pbr.get("baseColorFactor", [1, 1, 1, 1]))
+            mat.use_nodes = True
+            bsdf = next((n for n in mat.node_tree.nodes if n.type == "BSDF_PRINCIPLED"), None)
+            if bsdf is not None:  # the glTF defaults, as Blender's importer reads them
+                bsdf.inputs["Base Color"].default_value = rgba
+                bsdf.inputs["Metallic"].default_value = pbr.get("metallicFactor", 1.0)
+                bsdf.inputs["Roughness"].default_value = pbr.get("roughnessFactor", 1.0)
+                if "IOR" in bsdf.inputs:
+                    bsdf.inputs["IOR"].default_value = 1.5  # glTF's (KHR_materials_ior default)
+            mat.diffuse_color = rgba
+            self._materials[index] = mat
+        return self._materials[index]
+
+
+def pack_object(bpy, part, name, collection):
+    """Node `name` of a PackPart as an object of its own, linked into
+    `collection`: a mesh of its own (Blender keeps shape-key values on the
+    mesh data), its colour class's materials, a Basis and one shape key per
+    target the node uses (named from targetNames, valued its weight), and
+    the node's kindred extras as `kindred_<key>` properties. It is shaded
+    smooth with the pack's normals for the node's weights as custom normals
+    (as an imported GLB has its file's), so seams between UV islands do not
+    show; they do not follow later edits of the shape-key values."""
+    import numpy as np
+    node = part.nodes[name]
+    me = bpy.data.meshes.new(name)
+    me.from_pydata(to_blender(part.base).tolist(), [], part.faces.tolist())
+    prims = part.doc["meshes"][node.get("mesh", 0)]["primitives"]
+    slots = {}
+    for k, p in enumerate(prims):
+        m = p.get("material")
+        if m is not None and m not in slots:
+            slots[m] = len(me.materials)
+            me.materials.append(part.material(bpy, m))
+    if slots:
+        index = np.array([slots.get(prims[k].get("material"), 0) for k in range(len(prims))], dtype=np.int32)
+        me.polygons.foreach_set("material_index", index[part.face_primitive])
+    me.polygons.foreach_set("use_smooth", np.ones(len(me.polygons), dtype=bool))
+    me.update()
+    normals = part.normals(name)
+    if normals is not None:
+        if hasattr(me, "use_auto_smooth"):  # Blender < 4.1: custom normals need it
+            me.use_auto_smooth = True
+        me.normals_split_custom_set_from_vertices(to_blender(normals).tolist())
+    obj = bpy.data.objects.new(name, me)
+    collection.objects.link(obj)
+    obj.shape_key_add(name="Basis", from_mix=False)
+    for t, w in enumerate(node.get("weights", [])):
+        if w == 0:
+            continue
+        key = obj.shape_key_add(name=part.names[t] if t < len(part.names) else "target %d" % t, from_mix=False)
+        key.data.foreach_set("co", to_blender(part.base + part.delta(t)).astype(np.float32).ravel())
+        # Weights may be outside [0, 1] in principle; widen the slider.
+        key.slider_min, key.slider_max = min(0.0, w), max(1.0, w)
+        key.value = w
+    for k, v in ((node.get("extras") or {}).get("kindred") or {}).items():
+        if v is not None:
+            obj["kindred_" + k] = v
+    return obj
 
 
 # --------------------------------------------------------------------------

@@ -18,7 +18,6 @@ Debian's Blender 3.4 and PyPI bpy 5.0.1 (as `python kindred_pack.py ARGS`).
 import argparse
 import json
 import os
-import struct
 import sys
 
 import numpy as np
@@ -28,49 +27,11 @@ if not hasattr(np, "bool"):  # Debian Blender 3.4's glTF code uses np.bool
 
 import bpy
 
-COMPONENTS = {5126: np.float32, 5125: np.uint32, 5123: np.uint16, 5121: np.uint8}
-WIDTH = {"SCALAR": 1, "VEC2": 2, "VEC3": 3}
-
-
-def read_glb(path):
-    with open(path, "rb") as f:
-        data = f.read()
-    if data[:4] != b"glTF":
-        raise ValueError(f"{path} is not a GLB")
-    json_len = struct.unpack_from("<I", data, 12)[0]
-    doc = json.loads(data[20:20 + json_len])
-    bin_start = 20 + json_len + 8
-    return doc, data[bin_start:]
-
-
-def view_array(doc, binc, view, count, dtype, width, offset=0):
-    v = doc["bufferViews"][view]
-    start = v.get("byteOffset", 0) + offset
-    return np.frombuffer(binc, dtype=dtype, count=count * width, offset=start).reshape(count, width)
-
-
-def accessor(doc, binc, index):
-    """An accessor's values, sparse accessors included."""
-    a = doc["accessors"][index]
-    dtype, width, count = COMPONENTS[a["componentType"]], WIDTH[a["type"]], a["count"]
-    if "bufferView" in a:
-        out = view_array(doc, binc, a["bufferView"], count, dtype, width, a.get("byteOffset", 0)).copy()
-    else:
-        out = np.zeros((count, width), dtype=dtype)
-    sparse = a.get("sparse")
-    if sparse:
-        n = sparse["count"]
-        idx = view_array(doc, binc, sparse["indices"]["bufferView"], n,
-                         COMPONENTS[sparse["indices"]["componentType"]], 1,
-                         sparse["indices"].get("byteOffset", 0))[:, 0]
-        out[idx] = view_array(doc, binc, sparse["values"]["bufferView"], n, dtype, width,
-                              sparse["values"].get("byteOffset", 0))
-    return out
-
-
-def to_blender(p):
-    """glTF Y-up to Blender Z-up, as Blender's glTF importer: (x, -z, y)."""
-    return np.stack([p[:, 0], -p[:, 2], p[:, 1]], axis=1)
+try:  # inside the kindred add-on package
+    from . import kindred_common as kc
+except ImportError:  # run as a script: kindred_common.py sits beside this file
+    sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+    import kindred_common as kc
 
 
 def parts_of(paths):
@@ -90,47 +51,10 @@ def parts_of(paths):
 
 
 def expand(path, limit=None):
-    doc, binc = read_glb(path)
-    mesh0 = doc["meshes"][0]
-    names = (mesh0.get("extras") or {}).get("targetNames", [])
-    prims = mesh0["primitives"]
-    base = np.concatenate([accessor(doc, binc, p["attributes"]["POSITION"]) for p in prims])
-    faces, start = [], 0
-    for p in prims:
-        n = doc["accessors"][p["attributes"]["POSITION"]]["count"]
-        faces.append(accessor(doc, binc, p["indices"]).reshape(-1, 3).astype(np.int64) + start)
-        start += n
-    faces = np.concatenate(faces)
-    # Target deltas, decoded on first use (a node uses a few of many).
-    cache = {}
-
-    def delta(t):
-        if t not in cache:
-            cache[t] = np.concatenate([accessor(doc, binc, p["targets"][t]["POSITION"]) for p in prims])
-        return cache[t]
-
-    objects = []
-    nodes = doc["nodes"][:limit] if limit else doc["nodes"]
-    for node in nodes:
-        name = node.get("name", "individual")
-        me = bpy.data.meshes.new(name)
-        me.from_pydata(to_blender(base).tolist(), [], faces.tolist())
-        obj = bpy.data.objects.new(name, me)
-        bpy.context.scene.collection.objects.link(obj)
-        obj.shape_key_add(name="Basis", from_mix=False)
-        for t, w in enumerate(node.get("weights", [])):
-            if w == 0:
-                continue
-            key = obj.shape_key_add(name=names[t] if t < len(names) else f"target {t}", from_mix=False)
-            key.data.foreach_set("co", to_blender(base + delta(t)).astype(np.float32).ravel())
-            key.value = w
-            # Weights may be outside [0, 1] in principle; widen the slider.
-            key.slider_min, key.slider_max = min(0.0, w), max(1.0, w)
-        for k, v in (node.get("extras", {}).get("kindred", {}) or {}).items():
-            if v is not None:
-                obj["kindred_" + k] = v
-        objects.append(obj)
-    return objects
+    """One object per node of the part at `path` (the first `limit` only)."""
+    part = kc.PackPart(path)
+    names = list(part.nodes)[:limit] if limit is not None else list(part.nodes)
+    return [kc.pack_object(bpy, part, name, bpy.context.scene.collection) for name in names]
 
 
 def evaluated_positions(obj):

@@ -627,10 +627,16 @@ class TreeBuilder:
         base = os.path.dirname(self.manifest_path)
         self.inds = m["individuals"]
         self.glbs = {}
+        self.packed = set()  # ids whose mesh is a node of a pack part
+        self.parts = {}  # pack part path -> kc.PackPart, read once
         for ind in self.inds:
             p = os.path.normpath(os.path.join(base, ind["mesh"]))
-            check_glb(p, ind["id"], self.manifest_path)
+            if p not in self.parts:
+                check_glb(p, ind["id"], self.manifest_path)
             self.glbs[ind["id"]] = p
+            if kc.is_pack_mesh(ind["mesh"]):
+                self.packed.add(ind["id"])
+                self.parts.setdefault(p, None)
         fix_numpy_for_old_gltf()
         if self.clear:
             clear_scene(bpy)
@@ -647,11 +653,40 @@ class TreeBuilder:
             return False
         ind = self.inds[self.next]
         self.next += 1
-        obj, created = import_person(self.bpy, self.glbs[ind["id"]], ind["id"], self.gen_coll[ind["generation"]])
+        coll = self.gen_coll[ind["generation"]]
+        if ind["id"] in self.packed:
+            obj, created = self.pack_person(ind["id"], coll)
+        else:
+            obj, created = import_person(self.bpy, self.glbs[ind["id"]], ind["id"], coll)
         set_person_props(obj, ind)
         self.people[ind["id"]] = (obj, created)
         self.boxes[ind["id"]] = local_bbox(self.bpy, obj, created)
         return self.next < len(self.inds)
+
+    def pack_person(self, iid, coll):
+        """An individual of a crowd pack: its node of the part expanded into
+        an object with shape keys (importing the part would bring in all of
+        its nodes, sharing one mesh and so one set of shape-key values)."""
+        path = self.glbs[iid]
+        if self.parts.get(path) is None:
+            try:
+                self.parts[path] = kc.PackPart(path)
+            except kc.GlbError as e:
+                raise KindredError(str(e))
+        part = self.parts[path]
+        if iid not in part.nodes:
+            raise KindredError("%s: no node named %r (the mesh of individual %r in %s)"
+                               % (path, iid, iid, self.manifest_path))
+        obj = kc.pack_object(self.bpy, part, iid, coll)
+        if obj.name != iid:  # a name clash with a leftover object
+            other = self.bpy.data.objects.get(iid)
+            if other is not None and other is not obj:
+                other.name = iid + ".clash"
+            obj.name = iid
+        for slot in obj.material_slots:
+            if slot.material:
+                sync_viewport_colors(slot.material)
+        return obj, [obj]
 
     def finish(self):
         bpy = self.bpy
@@ -844,14 +879,21 @@ def sheet_cells(layout, tile):
 
 
 def mesh_world_vertices(objs):
+    """World vertices of the meshes as evaluated (shape keys and modifiers
+    applied: a pack's individuals are shape-keyed)."""
+    import bpy
     import numpy as np
+    deps = bpy.context.evaluated_depsgraph_get()
     parts = []
     for o in objs:
         if o.type != "MESH" or len(o.data.vertices) == 0:
             continue
-        n = len(o.data.vertices)
+        ev = o.evaluated_get(deps)
+        me = ev.to_mesh()
+        n = len(me.vertices)
         co = np.empty(n * 3, dtype=np.float32)
-        o.data.vertices.foreach_get("co", co)
+        me.vertices.foreach_get("co", co)
+        ev.to_mesh_clear()
         mw = np.array([list(row) for row in o.matrix_world], dtype=np.float64)
         parts.append(co.reshape(n, 3).astype(np.float64) @ mw[:3, :3].T + mw[:3, 3])
     if not parts:

@@ -6,11 +6,13 @@ example lineages produced by `target/release/kindred run examples/caseN/lineage.
 """
 import json
 import shutil
+import subprocess
 
 import numpy as np
 import pytest
 
-from conftest import EXAMPLE_LINEAGES, SCRIPTS, glb_vertex_count, read_png, rust_lineage
+from conftest import (EXAMPLE_LINEAGES, HERE, REPO, SCRIPTS, accessor, glb_vertex_count, read_glb, read_png,
+                      rust_lineage)
 
 TREE = SCRIPTS / "kindred_tree.py"
 RES = (480, 320)
@@ -272,3 +274,34 @@ def test_tree_geometry_is_pure_python():
     moved = kt.tree_geometry(inds, [{"father": "f", "mother": "m", "children": ["c"]}], boxes, 1.0, 2.0,
                              pos={"c": (3.0, -2.0)})
     assert moved["descents"][0][3][-1][0] == pytest.approx(3.0)
+
+
+def test_a_pack_output_makes_the_same_tree_as_its_glbs(blender, kindred_bin, tmp_path):
+    """`kindred run --part-size 8` (3 parts) arranged as a tree: one object per
+    individual with shape keys (not a whole part per individual), each where
+    the GLB run's tree puts it, evaluating to its own GLB within 1e-5 of the
+    diagonal, coloured as the GLB's materials."""
+    outs = {}
+    for kind, extra in (("glb", []), ("pack", ["--part-size", "8"])):
+        out = tmp_path / kind
+        subprocess.run([str(kindred_bin), "run", "examples/case1.toml", "-q", "--out", str(out), *extra],
+                       cwd=str(REPO), check=True)
+        blender.run(TREE, out / "manifest.json", "--blend", tmp_path / f"{kind}.blend", check=True)
+        blender.run(HERE / "dump_people.py", tmp_path / f"{kind}.blend", tmp_path / f"{kind}-dump", check=True)
+        outs[kind] = json.loads((tmp_path / f"{kind}-dump" / "people.json").read_text())
+    assert len(list((tmp_path / "pack" / "pack").glob("part-*.glb"))) >= 3
+    glbs, packed = outs["glb"], outs["pack"]
+    assert sorted(packed) == sorted(glbs) and len(packed) == 19, sorted(packed)
+    worst = 0.0
+    for iid, person in packed.items():
+        assert np.allclose(person["location"], glbs[iid]["location"], atol=TOL), iid
+        assert np.allclose(person["colours"], glbs[iid]["colours"], atol=1e-6), (iid, person["colours"])
+        doc, binc = read_glb(tmp_path / "glb" / "individuals" / f"{iid}.glb")
+        own = np.concatenate([accessor(doc, binc, p["attributes"]["POSITION"])
+                              for p in doc["meshes"][0]["primitives"]]).astype(np.float64)
+        own = np.stack([own[:, 0], -own[:, 2], own[:, 1]], axis=1)
+        got = np.load(tmp_path / "pack-dump" / f"{iid}.npy").astype(np.float64)
+        assert got.shape == own.shape, iid
+        diagonal = np.linalg.norm(own.max(axis=0) - own.min(axis=0))
+        worst = max(worst, np.linalg.norm(got - own, axis=1).max() / diagonal)
+    assert worst <= 1e-5, worst
