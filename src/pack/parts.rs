@@ -139,11 +139,10 @@ pub(super) fn plan(
 
 /// Fills parts with the classes' slices, in order (see the module docs).
 fn cut(classes: &Classes, morphs: &Morphs, topology: &Topology, part_size: usize) -> Plan {
-    let primitives = topology.primitives.len();
     let bytes: Vec<usize> = morphs
         .targets
         .iter()
-        .map(|t| shared_bytes(t, primitives))
+        .map(|t| shared_bytes(t, topology))
         .collect();
     let base = base_bytes(topology);
     let index = |key: &Key| {
@@ -193,10 +192,33 @@ fn cut(classes: &Classes, morphs: &Morphs, topology: &Topology, part_size: usize
     Plan { parts, part_of }
 }
 
-/// What a part's shared data costs for one target: its deltas and JSON.
-fn shared_bytes(target: &Target, primitives: usize) -> usize {
-    let delta = |d: &Delta| d.values.len() * 12 + d.indices.as_ref().map_or(0, |i| i.len() * 4);
-    delta(&target.positions) + delta(&target.normals) + TARGET_JSON_BYTES * primitives
+/// What a part's shared data costs for one target: its deltas (a sparse
+/// index takes 2 bytes in a primitive of at most 65,535 vertices, else 4,
+/// as `writer` writes them) and JSON.
+fn shared_bytes(target: &Target, topology: &Topology) -> usize {
+    let delta = |d: &Delta| -> usize {
+        let Some(indices) = &d.indices else {
+            return d.values.len() * 12;
+        };
+        let index_bytes: usize = topology
+            .primitives
+            .iter()
+            .map(|p| {
+                let lo = indices.partition_point(|&i| (i as usize) < p.vertices.start);
+                let hi = indices.partition_point(|&i| (i as usize) < p.vertices.end);
+                let size = if p.vertices.len() <= usize::from(u16::MAX) {
+                    2
+                } else {
+                    4
+                };
+                (hi - lo) * size
+            })
+            .sum();
+        d.values.len() * 12 + index_bytes
+    };
+    delta(&target.positions)
+        + delta(&target.normals)
+        + TARGET_JSON_BYTES * topology.primitives.len()
 }
 
 /// What a part's shared data costs before its targets: the base mesh.

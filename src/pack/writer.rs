@@ -386,7 +386,13 @@ fn sparse<'a>(
 ) -> json::Index<json::Accessor> {
     let f32s = json::accessor::ComponentType::F32;
     let vec3 = json::accessor::Type::Vec3;
-    let index_view = bin.view(root, ViewData::U32s(local), None);
+    // Indices as small as the primitive allows, as for its triangles.
+    let (indices, index_type) = if count <= usize::from(u16::MAX) {
+        (ViewData::U16s(local), json::accessor::ComponentType::U16)
+    } else {
+        (ViewData::U32s(local), json::accessor::ComponentType::U32)
+    };
+    let index_view = bin.view(root, indices, None);
     let value_view = bin.view(root, ViewData::Vec3s(values), None);
     let a = accessor(root, None, count, f32s, vec3, bounds);
     root.accessors[a.value()].sparse = Some(json::accessor::sparse::Sparse {
@@ -394,9 +400,7 @@ fn sparse<'a>(
         indices: json::accessor::sparse::Indices {
             buffer_view: index_view,
             byte_offset: USize64(0),
-            component_type: Valid(json::accessor::IndexComponentType(
-                json::accessor::ComponentType::U32,
-            )),
+            component_type: Valid(json::accessor::IndexComponentType(index_type)),
             extensions: None,
             extras: Default::default(),
         },
