@@ -450,13 +450,15 @@ fn validate(file: &Path) {
     assert_eq!(output.status.code(), Some(0), "{stdout}");
 }
 
+/// case1 with an `[output]` table of these lines.
+fn case1_with_output(lines: &str) -> Lineage {
+    let text = format!("{}\n[output]\n{lines}\n", read("examples/case1.toml"));
+    lineage_str("examples/case1.toml", &text)
+}
+
 #[test]
 fn output_format_pack_in_the_lineage_writes_a_pack() {
-    let text = format!(
-        "{}\n[output]\nformat = \"pack\"\n",
-        read("examples/case1.toml")
-    );
-    let l = lineage_str("examples/case1.toml", &text);
+    let l = case1_with_output("format = \"pack\"");
     assert_eq!(l.output.format, kindred::lineage::OutputFormat::Pack);
     let dir = tempfile::tempdir().expect("tempdir");
     let out = dir.path().join("out");
@@ -472,11 +474,7 @@ fn output_format_pack_in_the_lineage_writes_a_pack() {
 
 #[test]
 fn output_part_size_in_the_lineage_cuts_the_pack_and_the_cli_overrides_it() {
-    let text = format!(
-        "{}\n[output]\nformat = \"pack\"\npart_size = 4\n",
-        read("examples/case1.toml")
-    );
-    let l = lineage_str("examples/case1.toml", &text);
+    let l = case1_with_output("format = \"pack\"\npart_size = 4");
     assert_eq!(l.output.part_size, 4);
     let dir = tempfile::tempdir().expect("tempdir");
     let parts = |options: &kindred::build::BuildOptions| {
