@@ -47,12 +47,12 @@ pub fn build_claimed(
         let part_size = options.part_size.unwrap_or(lineage.output.part_size);
         let pack = Pack::new(lineage, model, &family, part_size);
         let mut bytes = Vec::new();
-        for (k, plan) in pack.plan.parts.iter().enumerate() {
+        for (k, held) in pack.plan.parts.iter().enumerate() {
             if options.shard.is_some_and(|s| !s.owns(k)) {
                 continue;
             }
             let share = pack.part(lineage, model, &family, k);
-            let chunks: Vec<Vec<Formatted>> = plan
+            let chunks: Vec<Vec<Formatted>> = held
                 .members
                 .par_chunks(CHUNK)
                 .map(|members| {

@@ -39,7 +39,7 @@ pub struct Pack {
     pub morphs: Morphs,
     /// Target names, as written to `mesh.extras.targetNames`.
     pub names: Vec<String>,
-    /// The parts: whom each holds, and which targets.
+    /// The parts and whom each holds (its targets: [`Pack::part`]).
     pub plan: Plan,
 }
 
