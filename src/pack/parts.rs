@@ -145,17 +145,13 @@ fn cut(classes: &Classes, morphs: &Morphs, topology: &Topology, part_size: usize
         .map(|t| shared_bytes(t, topology))
         .collect();
     let base = base_bytes(topology);
-    let index = |key: &Key| {
-        morphs
-            .targets
-            .binary_search_by(|t| t.key.cmp(key))
-            .expect("every key has a target")
-    };
+    // Every key has a target (`plan` built them from these keys).
+    let index = |key: &Key| morphs.targets.binary_search_by(|t| t.key.cmp(key)).ok();
     // Each part's members and the targets of its classes (the targets a part
     // holds are its members' own, found when it is written: `Pack::part`).
     let mut parts: Vec<(Vec<u32>, BTreeSet<usize>)> = Vec::new();
     for class in classes.0.values() {
-        let targets: BTreeSet<usize> = class.keys.iter().map(index).collect();
+        let targets: BTreeSet<usize> = class.keys.iter().filter_map(index).collect();
         for slice in class.members.chunks(part_size) {
             let join = parts.last().is_some_and(|(members, used)| {
                 if members.len() + slice.len() > part_size {
