@@ -13,7 +13,7 @@ use std::path::PathBuf;
 use criterion::{Criterion, Throughput, criterion_group, criterion_main};
 use kindred::mesh::assets::{load_assets, model};
 use kindred::pack::writer::{Part, node};
-use kindred::pack::{PART_SIZE, Pack};
+use kindred::pack::{PART_SIZE, Pack, terms};
 use serde_json::json;
 
 const NODES: usize = 10_000;
@@ -49,7 +49,7 @@ fn bench(c: &mut Criterion) {
             let mut nodes = Part::default();
             for i in 0..NODES {
                 let p = i % people;
-                let weights = part.weights(&lineage, &model, &family, p);
+                let weights = part.weights(&terms(&lineage, &model, &family, p));
                 let id = format!("{}_{i}", lineage.pedigree.persons[p].id);
                 nodes.add(&colours, &node(&id, &weights, &extras));
             }

@@ -223,6 +223,7 @@ class PackPart:
                                                 for p in self.primitives]).astype(np.float32)
         self._deltas = {}
         self._materials = {}
+        self._pydata = None
 
     def delta(self, t, attribute="POSITION"):
         """Target t's deltas of `attribute` (POSITION or NORMAL), all
@@ -281,7 +282,9 @@ def pack_object(bpy, part, name, collection):
     import numpy as np
     node = part.nodes[name]
     me = bpy.data.meshes.new(name)
-    me.from_pydata(to_blender(part.base).tolist(), [], part.faces.tolist())
+    if part._pydata is None:  # the same vertices and faces for every node
+        part._pydata = (to_blender(part.base).tolist(), part.faces.tolist())
+    me.from_pydata(part._pydata[0], [], part._pydata[1])
     prims = part.doc["meshes"][node.get("mesh", 0)]["primitives"]
     slots = {}
     for k, p in enumerate(prims):

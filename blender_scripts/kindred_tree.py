@@ -628,15 +628,16 @@ class TreeBuilder:
         self.inds = m["individuals"]
         self.glbs = {}
         self.packed = set()  # ids whose mesh is a node of a pack part
-        self.parts = {}  # pack part path -> kc.PackPart, read once
+        self.parts = {}  # pack part path -> kc.PackPart, read when first needed
+        checked = set()  # a pack's parts are each checked once
         for ind in self.inds:
             p = os.path.normpath(os.path.join(base, ind["mesh"]))
-            if p not in self.parts:
+            if p not in checked:
                 check_glb(p, ind["id"], self.manifest_path)
+                checked.add(p)
             self.glbs[ind["id"]] = p
             if kc.is_pack_mesh(ind["mesh"]):
                 self.packed.add(ind["id"])
-                self.parts.setdefault(p, None)
         fix_numpy_for_old_gltf()
         if self.clear:
             clear_scene(bpy)
@@ -668,7 +669,7 @@ class TreeBuilder:
         an object with shape keys (importing the part would bring in all of
         its nodes, sharing one mesh and so one set of shape-key values)."""
         path = self.glbs[iid]
-        if self.parts.get(path) is None:
+        if path not in self.parts:
             try:
                 self.parts[path] = kc.PackPart(path)
             except kc.GlbError as e:

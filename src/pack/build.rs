@@ -2,12 +2,13 @@
 //! GLBs (`pack/part-NNNNN.glb`), the manifest (each individual's `mesh` is
 //! its part) and an empty fingerprint state (packs are written whole).
 
+use std::collections::BTreeSet;
 use std::time::Instant;
 
 use rayon::prelude::*;
 
 use super::writer::{Part, node};
-use super::{Pack, Plan, part_path};
+use super::{Pack, Plan, part_path, terms};
 use crate::build::{BuildOptions, BuildReport, details, progress_bar, worker_pool, write_manifest};
 use crate::claim::Claim;
 use crate::error::{Error, Result};
@@ -15,6 +16,7 @@ use crate::fingerprint::{self, STATE};
 use crate::layout::lay_out;
 use crate::lineage::Lineage;
 use crate::mesh::model::Model;
+use crate::mesh::model::morph::Key;
 use crate::output::{Staging, ZONES};
 
 /// Individuals formatted per parallel task: enough to amortise the task,
@@ -51,23 +53,34 @@ pub fn build_claimed(
             if options.shard.is_some_and(|s| !s.owns(k)) {
                 continue;
             }
-            let share = pack.part(lineage, model, &family, k);
+            // Each member's terms once: their keys choose the part's
+            // targets, then they give the weights.
+            let terms: Vec<Vec<(Key, f32)>> = held
+                .members
+                .par_iter()
+                .map(|&p| terms(lineage, model, &family, p as usize))
+                .collect();
+            let used: BTreeSet<Key> = terms.iter().flatten().map(|&(key, _)| key).collect();
+            let share = pack.share(&used);
             let chunks: Vec<Vec<Formatted>> = held
                 .members
                 .par_chunks(CHUNK)
-                .map(|members| {
+                .zip(terms.par_chunks(CHUNK))
+                .map(|(members, terms)| {
                     members
                         .iter()
-                        .map(|&p| {
+                        .zip(terms)
+                        .map(|(&p, terms)| {
                             let p = p as usize;
                             let d = details(lineage, model, &family, p);
-                            let weights = share.weights(lineage, model, &family, p);
+                            let weights = share.weights(terms);
                             let id = &lineage.pedigree.persons[p].id;
                             (d.colours, node(id, &weights, &d.extras))
                         })
                         .collect()
                 })
                 .collect();
+            drop(terms);
             let mut part = Part::default();
             for (colours, text) in chunks.iter().flatten() {
                 part.add(colours, text);

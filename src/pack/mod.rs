@@ -52,17 +52,11 @@ pub struct PartMorphs {
 }
 
 impl PartMorphs {
-    /// The dense weights of an individual of the part (one per target).
-    pub fn weights(
-        &self,
-        lineage: &Lineage,
-        model: &Model,
-        family: &Family,
-        person: usize,
-    ) -> Vec<f32> {
-        let terms = terms(lineage, model, family, person);
-        // A part's targets are every key its members use (`parts::cut`).
-        self.morphs.weights(&terms).unwrap_or_default()
+    /// The dense weights (one per target) of an individual of the part,
+    /// from its [`terms`].
+    pub fn weights(&self, terms: &[(Key, f32)]) -> Vec<f32> {
+        // A part's targets are every key its members use (`Pack::share`).
+        self.morphs.weights(terms).unwrap_or_default()
     }
 }
 
@@ -95,7 +89,7 @@ impl Pack {
     }
 
     /// The share of part `k`: the base and exactly the targets its
-    /// individuals use.
+    /// individuals use (found from their [`terms`]).
     pub fn part(&self, lineage: &Lineage, model: &Model, family: &Family, k: usize) -> PartMorphs {
         let used: BTreeSet<Key> = self.plan.parts[k]
             .members
@@ -109,6 +103,11 @@ impl Pack {
                 a.extend(b);
                 a
             });
+        self.share(&used)
+    }
+
+    /// The base and the targets of the keys `used`, in key order.
+    pub fn share(&self, used: &BTreeSet<Key>) -> PartMorphs {
         // Every key anyone uses has a target, in key order.
         let targets: Vec<usize> = (0..self.morphs.targets.len())
             .filter(|&t| used.contains(&self.morphs.targets[t].key))

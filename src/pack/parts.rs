@@ -148,7 +148,7 @@ fn cut(classes: &Classes, morphs: &Morphs, topology: &Topology, part_size: usize
     // Every key has a target (`plan` built them from these keys).
     let index = |key: &Key| morphs.targets.binary_search_by(|t| t.key.cmp(key)).ok();
     // Each part's members and the targets of its classes (the targets a part
-    // holds are its members' own, found when it is written: `Pack::part`).
+    // holds are its members' own, found when it is written: `Pack::share`).
     let mut parts: Vec<(Vec<u32>, BTreeSet<usize>)> = Vec::new();
     for class in classes.0.values() {
         let targets: BTreeSet<usize> = class.keys.iter().filter_map(index).collect();
