@@ -146,6 +146,7 @@ fn bench(c: &mut Criterion) {
         name: "bench",
         extras: &extras,
         colours: &colours,
+        rig: None,
     };
     let mut bytes = Vec::new();
     glb::write(&content, &mut bytes);

@@ -27,6 +27,7 @@ use crate::manifest::{self, Individual, MANIFEST, ManifestWriter, mesh_path};
 use crate::mesh::colours::material_colours;
 use crate::mesh::glb::{self, GlbContent};
 use crate::mesh::model::Model;
+use crate::mesh::rig::RigPose;
 use crate::output::{Staging, ZONES};
 use crate::shard::{self, Shard};
 
@@ -126,8 +127,8 @@ pub fn build_claimed(
         jobs.par_iter()
             .filter(|job| lineage.is_expressed(job.person))
             .map_init(
-                || (Vec::new(), Vec::new(), Vec::new()),
-                |(pos, nor, bytes), job| {
+                || (Vec::new(), Vec::new(), Vec::new(), RigPose::default()),
+                |(pos, nor, bytes, rig), job| {
                     if options.shard.is_some_and(|s| !s.owns(job.person)) {
                         return Ok(false);
                     }
@@ -136,7 +137,7 @@ pub fn build_claimed(
                         previous.get(job.id) == Some(&job.fingerprint) && staging.reuse(&relative);
                     if !reused {
                         let details = details(lineage, model, &family, job.person);
-                        encode(lineage, model, job, &details, pos, nor, bytes);
+                        encode(lineage, model, job, &details, (pos, nor, rig), bytes);
                         staging.write(&relative, bytes)?;
                     }
                     if let Some(b) = &bar {
@@ -283,28 +284,27 @@ pub(crate) fn details(lineage: &Lineage, model: &Model, family: &Family, person:
     }
 }
 
-/// Expresses (or, for founders, copies) one individual and encodes its GLB.
+/// Expresses (or, for founders, copies) one individual, with its rig, and
+/// encodes its GLB; `scratch` holds the buffers reused from one to the next.
 fn encode(
     lineage: &Lineage,
     model: &Model,
     job: &Job<'_>,
     details: &Details,
-    pos: &mut Vec<Vec3>,
-    nor: &mut Vec<Vec3>,
+    scratch: (&mut Vec<Vec3>, &mut Vec<Vec3>, &mut RigPose),
     bytes: &mut Vec<u8>,
 ) {
+    let (pos, nor, rig) = scratch;
     let (positions, normals): (&[Vec3], &[Vec3]) = if lineage.pedigree.is_founder(job.person) {
+        model.founder_rig(job.person, rig);
         model.founder(job.person)
     } else {
-        model.express(
-            details.phenotype.sex,
-            &details.phenotype.shapes,
-            &lineage.alleles,
-            pos,
-            nor,
-        );
+        let shapes = &details.phenotype.shapes;
+        model.express(details.phenotype.sex, shapes, &lineage.alleles, pos, nor);
+        model.express_rig(shapes, &lineage.alleles, pos, rig);
         (pos, nor)
     };
+    let rig = model.rig_content(rig);
     let content = GlbContent {
         topology: &model.topology,
         positions,
@@ -312,6 +312,7 @@ fn encode(
         name: job.id,
         extras: &details.extras,
         colours: &details.colours,
+        rig: rig.as_ref(),
     };
     glb::write(&content, bytes);
 }

@@ -12,6 +12,7 @@ use std::path::{Path, PathBuf};
 use super::MeshFile;
 use super::glb::{self, GlbError};
 use super::model::{Model, ModelInputs};
+use super::rig;
 use super::topology::{ADVICE, first_difference};
 use crate::error::{Error, Problem, Result};
 use crate::genetics::Sex;
@@ -168,17 +169,33 @@ pub fn load_assets_with(
                     .map(|(r, m)| (r, m, "mesh.male_average".to_string())),
             );
         for (file, mesh, field) in others {
-            if let Some(diff) =
-                first_difference(&reference.topology, &mesh.topology, &reference_name)
-            {
-                problems.push(MeshProblem {
-                    problem: file.problem(
-                        field,
+            // The averages are plain meshes: only founders carry a rig.
+            let founder = !field.starts_with("mesh.");
+            let rig = || {
+                founder
+                    .then(|| {
+                        rig::compare::first_difference(&reference.rig, &mesh.rig, &reference_name)
+                    })
+                    .flatten()
+            };
+            let diff = first_difference(&reference.topology, &mesh.topology, &reference_name)
+                .map(|d| {
+                    format!(
+                        "{} does not share the founders' topology: {d}; {ADVICE}",
+                        file.path.display()
+                    )
+                })
+                .or_else(|| {
+                    rig().map(|d| {
                         format!(
-                            "{} does not share the founders' topology: {diff}; {ADVICE}",
+                            "{} does not carry the founders' rig: {d}",
                             file.path.display()
-                        ),
-                    ),
+                        )
+                    })
+                });
+            if let Some(message) = diff {
+                problems.push(MeshProblem {
+                    problem: file.problem(field, message),
                     incomplete: false,
                 });
             }

@@ -13,8 +13,9 @@
 //! (it would write accessors of count 0 with `null` bounds) and coordinates
 //! beyond [`MAX_COORDINATE`] (sums of such positions overflow the averages
 //! into NaN vertices). What kindred reads but does not carry into the
-//! individuals (skins, joints and weights, animations, morph targets, node
-//! transforms) is listed by `dropped` for `check` and `run` to warn about.
+//! individuals (a transform on the mesh's node) is listed by `dropped` for
+//! `check` and `run` to warn about; skins, morph targets and clips are read
+//! by [`super::rig::read`].
 
 use std::collections::BTreeMap;
 
@@ -50,7 +51,14 @@ fn decoded_bytes(mesh: &gltf::Mesh<'_>) -> u64 {
             let normals = count(p.get(&gltf::Semantic::Normals));
             let uvs = count(p.get(&gltf::Semantic::TexCoords(0)));
             let indices = p.indices().map_or(vertices, |a| a.count() as u64);
-            vertices * 12 + normals * 12 + uvs * 8 + indices * 4
+            // Skin influences (two sets at most) and morph targets, as read.
+            let skin = if p.get(&gltf::Semantic::Joints(0)).is_some() {
+                vertices * 64
+            } else {
+                0
+            };
+            let targets = p.morph_targets().count() as u64 * vertices * 16;
+            vertices * 12 + normals * 12 + uvs * 8 + indices * 4 + skin + targets
         })
         .sum()
 }
@@ -197,46 +205,35 @@ pub(super) fn decode(mesh: &gltf::Mesh<'_>, blob: &[u8]) -> Result<Decoded, GlbE
 }
 
 /// What the file holds that kindred reads past and does not write into the
-/// individuals, one sentence each (for warnings).
+/// individuals, one sentence each (for warnings): a transform on the mesh's
+/// node or its ancestors (joint nodes carry the skeleton's rest pose and are
+/// read as such).
 pub(super) fn dropped(document: &gltf::Document, mesh: &gltf::Mesh<'_>) -> Vec<String> {
     let mut out = Vec::new();
-    let skins = document.skins().count();
-    if skins > 0 {
-        out.push(format!(
-            "it has {skins} skin{} (an armature), which kindred drops: the individuals have no rig",
-            plural(skins)
-        ));
+    let mut parent = std::collections::BTreeMap::new();
+    for n in document.nodes() {
+        for c in n.children() {
+            parent.insert(c.index(), n.index());
+        }
     }
-    let skinned = mesh.primitives().any(|p| {
-        p.attributes()
-            .any(|(s, _)| matches!(s, gltf::Semantic::Joints(_) | gltf::Semantic::Weights(_)))
-    });
-    if skinned {
-        out.push("its primitives have JOINTS/WEIGHTS (skinning), which kindred drops".to_string());
+    let holder = document
+        .nodes()
+        .find(|n| n.mesh().is_some_and(|m| m.index() == mesh.index()));
+    let mut chain = Vec::new();
+    let mut at = holder.map(|n| n.index());
+    while let Some(i) = at {
+        if chain.contains(&i) || chain.len() > document.nodes().len() {
+            break;
+        }
+        chain.push(i);
+        at = parent.get(&i).copied();
     }
-    let animations = document.animations().count();
-    if animations > 0 {
-        out.push(format!(
-            "it has {animations} animation{}, which kindred drops",
-            plural(animations)
-        ));
-    }
-    let targets = mesh
-        .primitives()
-        .map(|p| p.morph_targets().count())
-        .max()
-        .unwrap_or(0);
-    if targets > 0 {
-        out.push(format!(
-            "it has {targets} morph target{} (shape keys), which kindred drops, with their weights: the base shape is used; apply the shape you want (or export it without shape keys)",
-            plural(targets)
-        ));
-    }
-    let transformed = document.nodes().filter(|n| {
+    let nodes: Vec<gltf::Node<'_>> = document.nodes().collect();
+    let transformed = chain.iter().map(|&i| &nodes[i]).find(|n| {
         let (t, r, s) = n.transform().decomposed();
         t != [0.0; 3] || r != [0.0, 0.0, 0.0, 1.0] || s != [1.0; 3]
     });
-    if let Some(node) = transformed.into_iter().next() {
+    if let Some(node) = transformed {
         let (t, r, s) = node.transform().decomposed();
         out.push(format!(
             "node {} has a transform (translation {t:?}, rotation {r:?}, scale {s:?}) that kindred does not apply: vertices are read in the mesh's own coordinates; apply the transform in Blender (Object > Apply > All Transforms) before exporting",
@@ -244,8 +241,4 @@ pub(super) fn dropped(document: &gltf::Document, mesh: &gltf::Mesh<'_>) -> Vec<S
         ));
     }
     out
-}
-
-fn plural(n: usize) -> &'static str {
-    if n == 1 { "" } else { "s" }
 }

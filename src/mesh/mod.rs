@@ -9,7 +9,9 @@
 //! - [`model`]: the expression model (sex averages, allele displacements) and
 //!   the expression of one individual's mesh;
 //! - [`normals`]: normal recomputation welded across UV seams;
-//! - [`quality`]: surface measures of expressed meshes against the founders.
+//! - [`quality`]: surface measures of expressed meshes against the founders;
+//! - [`rig`]: skeletons, skin weights, blendshapes and clips, and how a
+//!   child inherits them.
 //!
 //! Every founder shares one [`Topology`]; a mesh is then just its positions
 //! and normals, concatenated over primitives.
@@ -24,6 +26,7 @@ pub mod model;
 pub mod normals;
 pub mod quality;
 pub mod regions;
+pub mod rig;
 pub mod topology;
 
 use std::ops::Range;
@@ -78,7 +81,9 @@ pub struct MeshFile {
     pub positions: Vec<Vec3>,
     /// Normals, when every primitive has them.
     pub normals: Option<Vec<Vec3>>,
-    /// What the file holds that kindred drops (skins, animations, morph
-    /// targets, node transforms), one sentence each.
+    /// Its skin, morph targets and clips (empty for a plain mesh).
+    pub rig: rig::Rig,
+    /// What the file holds that kindred drops (node transforms), one
+    /// sentence each.
     pub warnings: Vec<String>,
 }

@@ -36,6 +36,7 @@
 //! displacement `v` moves the vertices within `R` of it by `v (R − d) / R`.
 
 pub mod morph;
+mod rigging;
 mod shift;
 
 use glam::{Mat3, Vec3};
@@ -124,6 +125,8 @@ pub struct Model {
     landmarks: Vec<LandmarkZone>,
     /// The triangles as normal recomputation walks them.
     faces: Faces,
+    /// The founders' skeleton, blendshapes and clips, if they carry any.
+    rig: Option<super::rig::RigModel>,
     /// Share of the founders' variation that no gene covers (0..=1).
     pub uncovered: f64,
     /// What may break the surface, for `kindred check` ([`diagnostics`]).
@@ -389,6 +392,7 @@ impl Model {
         normalise_spheres(&mut landmarks, n);
         let worst: Vec<_> = variant.iter().map(|&v| worst[v as usize]).collect();
         warnings.extend(diagnostics::placements(lineage, &worst, rest.is_some()));
+        let rig = rigging::build(inputs.meshes, &variants, &local);
         Ok(Model {
             topology,
             expression: lineage.mesh.expression,
@@ -405,6 +409,7 @@ impl Model {
             zones: local,
             landmarks,
             faces,
+            rig,
             uncovered,
             warnings,
         })
@@ -443,6 +448,9 @@ impl Model {
         }
         for l in &self.landmarks {
             (l.zone, l.landmark.vertex, l.landmark.radius.to_bits()).hash(h);
+        }
+        if let Some(rig) = &self.rig {
+            rig.fingerprint(h);
         }
     }
 

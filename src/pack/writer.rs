@@ -17,14 +17,14 @@
 use std::collections::BTreeMap;
 use std::fmt::Write as _;
 
-use glam::Vec3;
 use gltf_json as json;
 use json::validation::Checked::Valid;
-use json::validation::USize64;
 use serde_json::Value;
 
 use crate::mesh::Topology;
-use crate::mesh::glb::{ARRAY, Bin, ViewData, accessor, bounds, untextured};
+use crate::mesh::glb::{
+    ARRAY, Bin, ViewData, accessor, bounds, json_bounds, sparse_delta, untextured,
+};
 use crate::mesh::model::morph::{Delta, Morphs};
 
 /// A material colour override: `(material index, rgba bits)`.
@@ -273,13 +273,6 @@ pub fn node(name: &str, weights: &[f32], extras: &Value) -> String {
     text
 }
 
-fn json_bounds((lo, hi): (Vec3, Vec3)) -> (Value, Value) {
-    (
-        serde_json::json!(lo.to_array()),
-        serde_json::json!(hi.to_array()),
-    )
-}
-
 /// Per target, per primitive: the local indices of the position and the
 /// normal deltas inside the primitive (empty for dense deltas).
 fn local_indices(topology: &Topology, morphs: &Morphs) -> Vec<Vec<[Vec<u32>; 2]>> {
@@ -347,71 +340,5 @@ fn delta<'a>(
         );
     };
     let (lo, hi) = span(indices, &range);
-    if lo == hi {
-        // A target that does not touch the primitive: one explicit zero
-        // (readers such as the `gltf` crate want data behind an accessor),
-        // shared by every such target of the primitive.
-        if let Some(z) = zeros {
-            return *z;
-        }
-        let zero = json_bounds((Vec3::ZERO, Vec3::ZERO));
-        let z = sparse(root, bin, &ZERO_INDEX, &ZERO_VALUE, count, Some(zero));
-        *zeros = Some(z);
-        return z;
-    }
-    let values = &d.values[lo..hi];
-    let bounds = position.then(|| {
-        let (mut l, mut h) = bounds(values);
-        if values.len() < count {
-            // The vertices not listed are zero.
-            l = l.min(Vec3::ZERO);
-            h = h.max(Vec3::ZERO);
-        }
-        json_bounds((l, h))
-    });
-    sparse(root, bin, local, values, count, bounds)
-}
-
-static ZERO_INDEX: [u32; 1] = [0];
-static ZERO_VALUE: [Vec3; 1] = [Vec3::ZERO];
-
-/// A sparse VEC3 accessor of `count` elements: zeros but `values` at `local`.
-fn sparse<'a>(
-    root: &mut json::Root,
-    bin: &mut Bin<'a>,
-    local: &'a [u32],
-    values: &'a [Vec3],
-    count: usize,
-    bounds: Option<(Value, Value)>,
-) -> json::Index<json::Accessor> {
-    let f32s = json::accessor::ComponentType::F32;
-    let vec3 = json::accessor::Type::Vec3;
-    // Indices as small as the primitive allows, as for its triangles.
-    let (indices, index_type) = if count <= usize::from(u16::MAX) {
-        (ViewData::U16s(local), json::accessor::ComponentType::U16)
-    } else {
-        (ViewData::U32s(local), json::accessor::ComponentType::U32)
-    };
-    let index_view = bin.view(root, indices, None);
-    let value_view = bin.view(root, ViewData::Vec3s(values), None);
-    let a = accessor(root, None, count, f32s, vec3, bounds);
-    root.accessors[a.value()].sparse = Some(json::accessor::sparse::Sparse {
-        count: USize64::from(values.len()),
-        indices: json::accessor::sparse::Indices {
-            buffer_view: index_view,
-            byte_offset: USize64(0),
-            component_type: Valid(json::accessor::IndexComponentType(index_type)),
-            extensions: None,
-            extras: Default::default(),
-        },
-        values: json::accessor::sparse::Values {
-            buffer_view: value_view,
-            byte_offset: USize64(0),
-            extensions: None,
-            extras: Default::default(),
-        },
-        extensions: None,
-        extras: Default::default(),
-    });
-    a
+    sparse_delta(root, bin, local, &d.values[lo..hi], count, position, zeros)
 }

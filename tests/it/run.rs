@@ -59,6 +59,7 @@ fn fixture_files() -> Vec<(&'static str, Vec<u8>)> {
                 name,
                 extras: &extras,
                 colours: &[],
+                rig: None,
             },
             &mut bytes,
         );

@@ -268,6 +268,7 @@ pub fn one_primitive(
         },
         positions,
         normals: None,
+        rig: Default::default(),
         warnings: Vec::new(),
     }
 }
@@ -290,6 +291,7 @@ pub fn glb_bytes(
             name,
             extras,
             colours: &[],
+            rig: None,
         },
         &mut out,
     );

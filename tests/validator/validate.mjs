@@ -4,8 +4,9 @@
 //   node tests/validator/validate.mjs FILE.glb...
 //
 // Prints one JSON line per file:
-//   {"file":..., "errors":N, "warnings":N, "infos":N, "hints":N, "messages":["CODE at POINTER: message", ...]}
-// ("messages" lists the first few errors). Exit code: 0 if every file has 0 errors,
+//   {"file":..., "errors":N, "warnings":N, "infos":N, "hints":N, "messages":["CODE at POINTER: message", ...],
+//    "warningMessages": [...]}
+// ("messages" lists the first few errors, "warningMessages" the first few warnings). Exit code: 0 if every file has 0 errors,
 // 1 if any has errors, 2 on usage or I/O error (unreadable file, validator missing,
 // input not recognised as glTF/GLB).
 // Install the validator with scripts/setup.sh (npm ci in tests/validator).
@@ -27,6 +28,10 @@ try {
 } catch (e) {
   process.stderr.write(`cannot load gltf-validator (run scripts/setup.sh): ${e.message}\n`);
   process.exit(2);
+}
+
+function describe(m) {
+  return `${m.code}${m.pointer ? ' at ' + m.pointer : ''}${m.offset !== undefined ? ' (offset ' + m.offset + ')' : ''}: ${m.message}`;
 }
 
 let worst = 0;
@@ -54,15 +59,15 @@ for (const file of files) {
   }
   const issues = report.issues || {};
   const errors = (issues.messages || []).filter((m) => m.severity === 0);
+  const warnings = (issues.messages || []).filter((m) => m.severity === 1);
   const line = {
     file,
     errors: issues.numErrors ?? errors.length,
     warnings: issues.numWarnings ?? 0,
     infos: issues.numInfos ?? 0,
     hints: issues.numHints ?? 0,
-    messages: errors
-      .slice(0, MAX_MESSAGES)
-      .map((m) => `${m.code}${m.pointer ? ' at ' + m.pointer : ''}${m.offset !== undefined ? ' (offset ' + m.offset + ')' : ''}: ${m.message}`),
+    messages: errors.slice(0, MAX_MESSAGES).map(describe),
+    warningMessages: warnings.slice(0, MAX_MESSAGES).map(describe),
   };
   process.stdout.write(JSON.stringify(line) + '\n');
   if (line.errors > 0 && worst === 0) worst = 1;

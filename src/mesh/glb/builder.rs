@@ -6,10 +6,11 @@
 //! Every GLB kindred writes (an individual, a crowd pack) is laid out by
 //! [`Bin`], so the layout rules live here once.
 
-use glam::Vec3;
+use glam::{Mat4, Vec3};
 use gltf_json as json;
 use json::validation::Checked::Valid;
 use json::validation::USize64;
+use serde_json::Value;
 
 /// `ARRAY_BUFFER`, the target of vertex attribute views.
 pub(crate) const ARRAY: json::buffer::Target = json::buffer::Target::ArrayBuffer;
@@ -38,6 +39,16 @@ pub(crate) enum ViewData<'a> {
     U16s(&'a [u32]),
     /// Scalars written as `u32`.
     U32s(&'a [u32]),
+    /// `f32`s as they are (scalars, or the components of any vector type).
+    F32s(&'a [f32]),
+    /// `VEC4` of `f32` (skin weights).
+    Vec4s(&'a [[f32; 4]]),
+    /// `VEC4` joint indices written as `u8` (each must fit).
+    Joints8(&'a [[u16; 4]]),
+    /// `VEC4` joint indices written as `u16`.
+    Joints16(&'a [[u16; 4]]),
+    /// `MAT4` of `f32`, column-major.
+    Mat4s(&'a [Mat4]),
 }
 
 impl ViewData<'_> {
@@ -48,6 +59,11 @@ impl ViewData<'_> {
             ViewData::Vec2s(v) => v.len() * 8,
             ViewData::U16s(v) => v.len() * 2,
             ViewData::U32s(v) => v.len() * 4,
+            ViewData::F32s(v) => v.len() * 4,
+            ViewData::Vec4s(v) => v.len() * 16,
+            ViewData::Joints8(v) => v.len() * 4,
+            ViewData::Joints16(v) => v.len() * 8,
+            ViewData::Mat4s(v) => v.len() * 64,
         }
     }
 
@@ -59,7 +75,11 @@ impl ViewData<'_> {
             ViewData::Vec3s(v) => return out.extend_from_slice(bytemuck::cast_slice(v)),
             ViewData::Vec2s(v) => return out.extend_from_slice(bytemuck::cast_slice(v)),
             ViewData::U32s(v) => return out.extend_from_slice(bytemuck::cast_slice(v)),
-            ViewData::U16s(_) => {}
+            ViewData::F32s(v) => return out.extend_from_slice(bytemuck::cast_slice(v)),
+            ViewData::Vec4s(v) => return out.extend_from_slice(bytemuck::cast_slice(v)),
+            ViewData::Joints16(v) => return out.extend_from_slice(bytemuck::cast_slice(v)),
+            ViewData::Mat4s(v) => return out.extend_from_slice(bytemuck::cast_slice(v)),
+            ViewData::U16s(_) | ViewData::Joints8(_) => {}
         }
         let start = out.len();
         out.resize(start + self.len(), 0);
@@ -90,6 +110,33 @@ impl ViewData<'_> {
             ViewData::U32s(v) => {
                 for (d, &i) in dst.chunks_exact_mut(4).zip(*v) {
                     d.copy_from_slice(&i.to_le_bytes());
+                }
+            }
+            ViewData::F32s(v) => {
+                for (d, x) in dst.chunks_exact_mut(4).zip(*v) {
+                    d.copy_from_slice(&x.to_le_bytes());
+                }
+            }
+            ViewData::Vec4s(v) => {
+                let flat: &[f32] = bytemuck::cast_slice(v);
+                ViewData::F32s(flat).fill(dst);
+            }
+            ViewData::Mat4s(v) => {
+                let flat: &[f32] = bytemuck::cast_slice(v);
+                ViewData::F32s(flat).fill(dst);
+            }
+            ViewData::Joints8(v) => {
+                for (d, j) in dst.chunks_exact_mut(4).zip(*v) {
+                    for k in 0..4 {
+                        d[k] = j[k] as u8;
+                    }
+                }
+            }
+            ViewData::Joints16(v) => {
+                for (d, j) in dst.chunks_exact_mut(8).zip(*v) {
+                    for k in 0..4 {
+                        d[2 * k..2 * k + 2].copy_from_slice(&j[k].to_le_bytes());
+                    }
                 }
             }
         }
@@ -217,7 +264,101 @@ pub(crate) fn data<'a>(
         ViewData::Vec2s(v) => (v.len(), ComponentType::F32, Type::Vec2),
         ViewData::U16s(v) => (v.len(), ComponentType::U16, Type::Scalar),
         ViewData::U32s(v) => (v.len(), ComponentType::U32, Type::Scalar),
+        ViewData::F32s(v) => (v.len(), ComponentType::F32, Type::Scalar),
+        ViewData::Vec4s(v) => (v.len(), ComponentType::F32, Type::Vec4),
+        ViewData::Joints8(v) => (v.len(), ComponentType::U8, Type::Vec4),
+        ViewData::Joints16(v) => (v.len(), ComponentType::U16, Type::Vec4),
+        ViewData::Mat4s(v) => (v.len(), ComponentType::F32, Type::Mat4),
     };
     let view = bin.view(root, data, target);
     accessor(root, Some(view), count, component, type_, bounds)
+}
+
+/// JSON `min`/`max` of bounds.
+pub(crate) fn json_bounds((lo, hi): (Vec3, Vec3)) -> (Value, Value) {
+    (
+        serde_json::json!(lo.to_array()),
+        serde_json::json!(hi.to_array()),
+    )
+}
+
+pub(crate) static ZERO_INDEX: [u32; 1] = [0];
+pub(crate) static ZERO_VALUE: [Vec3; 1] = [Vec3::ZERO];
+
+/// A sparse VEC3 accessor of `count` elements: zeros but `values` at `local`.
+pub(crate) fn sparse<'a>(
+    root: &mut json::Root,
+    bin: &mut Bin<'a>,
+    local: &'a [u32],
+    values: &'a [Vec3],
+    count: usize,
+    bounds: Option<(Value, Value)>,
+) -> json::Index<json::Accessor> {
+    let f32s = json::accessor::ComponentType::F32;
+    let vec3 = json::accessor::Type::Vec3;
+    // Indices as small as the primitive allows, as for its triangles.
+    let (indices, index_type) = if count <= usize::from(u16::MAX) {
+        (ViewData::U16s(local), json::accessor::ComponentType::U16)
+    } else {
+        (ViewData::U32s(local), json::accessor::ComponentType::U32)
+    };
+    let index_view = bin.view(root, indices, None);
+    let value_view = bin.view(root, ViewData::Vec3s(values), None);
+    let a = accessor(root, None, count, f32s, vec3, bounds);
+    root.accessors[a.value()].sparse = Some(json::accessor::sparse::Sparse {
+        count: USize64::from(values.len()),
+        indices: json::accessor::sparse::Indices {
+            buffer_view: index_view,
+            byte_offset: USize64(0),
+            component_type: Valid(json::accessor::IndexComponentType(index_type)),
+            extensions: None,
+            extras: Default::default(),
+        },
+        values: json::accessor::sparse::Values {
+            buffer_view: value_view,
+            byte_offset: USize64(0),
+            extensions: None,
+            extras: Default::default(),
+        },
+        extensions: None,
+        extras: Default::default(),
+    });
+    a
+}
+
+/// The accessor of a morph target's position (`position`) or normal deltas
+/// on a primitive of `count` vertices: zeros but `values` at the local
+/// indices `local`; a target that does not touch the primitive gets the
+/// primitive's shared all-zero accessor (`zeros`, made on first use).
+pub(crate) fn sparse_delta<'a>(
+    root: &mut json::Root,
+    bin: &mut Bin<'a>,
+    local: &'a [u32],
+    values: &'a [Vec3],
+    count: usize,
+    position: bool,
+    zeros: &mut Option<json::Index<json::Accessor>>,
+) -> json::Index<json::Accessor> {
+    if values.is_empty() {
+        // A target that does not touch the primitive: one explicit zero
+        // (readers such as the `gltf` crate want data behind an accessor),
+        // shared by every such target of the primitive.
+        if let Some(z) = zeros {
+            return *z;
+        }
+        let zero = json_bounds((Vec3::ZERO, Vec3::ZERO));
+        let z = sparse(root, bin, &ZERO_INDEX, &ZERO_VALUE, count, Some(zero));
+        *zeros = Some(z);
+        return z;
+    }
+    let bounds = position.then(|| {
+        let (mut l, mut h) = super::write::bounds(values);
+        if values.len() < count {
+            // The vertices not listed are zero.
+            l = l.min(Vec3::ZERO);
+            h = h.max(Vec3::ZERO);
+        }
+        json_bounds((l, h))
+    });
+    sparse(root, bin, local, values, count, bounds)
 }

@@ -107,9 +107,40 @@ pub fn read(bytes: &[u8]) -> Result<MeshFile, GlbError> {
             check_accessor(&accessor, Role::Indices, blob.len())
                 .map_err(|m| GlbError::Invalid(format!("primitive {i}: {m}")))?;
         }
+        for (t, target) in p.morph_targets().enumerate() {
+            if let Some(accessor) = target.positions() {
+                check_accessor(&accessor, Role::Target, blob.len()).map_err(|m| {
+                    GlbError::Invalid(format!("primitive {i} morph target {t}: {m}"))
+                })?;
+            }
+        }
+    }
+    for skin in document.skins() {
+        if let Some(accessor) = skin.inverse_bind_matrices() {
+            check_accessor(&accessor, Role::InverseBind, blob.len())
+                .map_err(|m| GlbError::Invalid(format!("skin {}: {m}", skin.index())))?;
+        }
+    }
+    for animation in document.animations() {
+        for sampler in animation.samplers() {
+            for (accessor, role) in [
+                (sampler.input(), Role::KeyTimes),
+                (sampler.output(), Role::KeyValues),
+            ] {
+                check_accessor(&accessor, role, blob.len()).map_err(|m| {
+                    GlbError::Invalid(format!("animation {}: {m}", animation.index()))
+                })?;
+            }
+        }
     }
 
     let decoded = crate::mesh::decode::decode(&mesh, blob)?;
+    let ranges: Vec<_> = decoded
+        .primitives
+        .iter()
+        .map(|p| p.vertices.clone())
+        .collect();
+    let rig = crate::mesh::rig::read::read(document, &mesh, &ranges, blob)?;
     let warnings = crate::mesh::decode::dropped(document, &mesh);
     let materials = document.as_json().materials.clone();
     Ok(MeshFile {
@@ -119,6 +150,7 @@ pub fn read(bytes: &[u8]) -> Result<MeshFile, GlbError> {
         },
         positions: decoded.positions,
         normals: decoded.normals,
+        rig,
         warnings,
     })
 }
@@ -130,6 +162,14 @@ enum Role<'a> {
     Attribute(&'a gltf::Semantic),
     /// The triangle indices.
     Indices,
+    /// A morph target's position deltas (may be sparse).
+    Target,
+    /// A skin's inverse bind matrices.
+    InverseBind,
+    /// An animation sampler's key times.
+    KeyTimes,
+    /// An animation sampler's key values.
+    KeyValues,
 }
 
 /// The string `key` of the first node's extras that has it (Blender writes
@@ -156,6 +196,10 @@ fn check_accessor(
     let name = match role {
         Role::Indices => "the index accessor".to_string(),
         Role::Attribute(s) => format!("the {} accessor", s.to_string()),
+        Role::Target => "the POSITION delta accessor".to_string(),
+        Role::InverseBind => "the inverse bind matrix accessor".to_string(),
+        Role::KeyTimes => "a key time accessor".to_string(),
+        Role::KeyValues => "a key value accessor".to_string(),
     };
     let (data, dims) = (accessor.data_type(), accessor.dimensions());
     let expected = match role {
@@ -170,6 +214,17 @@ fn check_accessor(
             matches!(dims, Dimensions::Scalar)
                 && matches!(data, DataType::U8 | DataType::U16 | DataType::U32)
         }
+        Role::Attribute(Semantic::Joints(_)) => {
+            matches!(dims, Dimensions::Vec4) && matches!(data, DataType::U8 | DataType::U16)
+        }
+        Role::Attribute(Semantic::Weights(_)) => {
+            matches!(dims, Dimensions::Vec4)
+                && matches!(data, DataType::F32 | DataType::U8 | DataType::U16)
+        }
+        Role::Target => matches!((data, dims), (DataType::F32, Dimensions::Vec3)),
+        Role::InverseBind => matches!((data, dims), (DataType::F32, Dimensions::Mat4)),
+        Role::KeyTimes => matches!((data, dims), (DataType::F32, Dimensions::Scalar)),
+        Role::KeyValues => !matches!(data, DataType::U32),
         // Not read by kindred.
         Role::Attribute(_) => return Ok(()),
     };
@@ -178,14 +233,6 @@ fn check_accessor(
             "{name} has the unsupported type {data:?} {dims:?}; re-export without quantization"
         ));
     }
-    if accessor.sparse().is_some() {
-        return Err(format!(
-            "{name} is sparse, which kindred does not read; re-export without it"
-        ));
-    }
-    let Some(view) = accessor.view() else {
-        return Err(format!("{name} has no buffer view"));
-    };
     let count = accessor.count();
     // The `gltf` crate's reader computes `count - 1` (it panics on 0 in a
     // debug build); nothing kindred reads may be empty anyway.
@@ -195,6 +242,53 @@ fn check_accessor(
         ));
     }
     let size = accessor.size();
+    match (accessor.sparse(), role) {
+        (Some(sparse), Role::Target) => {
+            let n = sparse.count();
+            if n == 0 || n > count {
+                return Err(format!(
+                    "{name} is sparse with {n} entries for {count} elements"
+                ));
+            }
+            let indices = sparse.indices();
+            let values = sparse.values();
+            within(
+                &name,
+                &indices.view(),
+                indices.offset(),
+                n,
+                indices.index_type().size(),
+                blob_len,
+            )?;
+            within(&name, &values.view(), values.offset(), n, size, blob_len)?;
+            // A sparse accessor may have no base view: zeros but the entries.
+            match accessor.view() {
+                Some(view) => within(&name, &view, accessor.offset(), count, size, blob_len),
+                None => Ok(()),
+            }
+        }
+        (Some(_), _) => Err(format!(
+            "{name} is sparse, which kindred does not read; re-export without it"
+        )),
+        (None, _) => {
+            let Some(view) = accessor.view() else {
+                return Err(format!("{name} has no buffer view"));
+            };
+            within(&name, &view, accessor.offset(), count, size, blob_len)
+        }
+    }
+}
+
+/// Checks that `count` elements of `size` bytes from `offset` in `view`
+/// lie within the view and the view within the binary chunk.
+fn within(
+    name: &str,
+    view: &gltf::buffer::View<'_>,
+    offset: usize,
+    count: usize,
+    size: usize,
+    blob_len: usize,
+) -> Result<(), String> {
     let stride = view.stride().unwrap_or(size);
     let view_end = view.offset().checked_add(view.length());
     if view.buffer().index() != 0 || view_end.is_none_or(|end| end > blob_len) {
@@ -207,10 +301,11 @@ fn check_accessor(
             "{name} has a byte stride of {stride}, less than its element size {size}"
         ));
     }
-    let needed = (count - 1)
-        .checked_mul(stride)
+    let needed = count
+        .checked_sub(1)
+        .and_then(|c| c.checked_mul(stride))
         .and_then(|b| b.checked_add(size))
-        .and_then(|b| b.checked_add(accessor.offset()));
+        .and_then(|b| b.checked_add(offset));
     if needed.is_none_or(|n| n > view.length()) {
         return Err(format!(
             "{name} claims {count} elements, more than its buffer view of {} bytes holds",

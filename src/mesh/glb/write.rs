@@ -1,12 +1,14 @@
 //! Writing one individual's GLB: the shared topology with the individual's
 //! positions, normals and material colours, one mesh and one node named by
-//! its id, with kindred's extras, and exact POSITION bounds.
+//! its id, with kindred's extras, and exact POSITION bounds; and its rig
+//! (skin, morph targets, clips: `rigged.rs`) when the founders carry one.
 
 use glam::Vec3;
 use gltf_json as json;
 use json::validation::Checked::Valid;
 
 use super::builder::{self, ARRAY, Bin, ViewData, data};
+use super::rigged::{self, RigContent};
 use crate::mesh::Topology;
 
 /// What goes into one individual's GLB.
@@ -23,6 +25,8 @@ pub struct GlbContent<'a> {
     pub extras: &'a serde_json::Value,
     /// Base colour overrides: `(material index, rgba)`.
     pub colours: &'a [(usize, [f32; 4])],
+    /// The skin, morph targets and clips, if the founders carry them.
+    pub rig: Option<&'a RigContent<'a>>,
 }
 
 /// Exact component-wise bounds of `positions`, as one sequential pass of
@@ -66,6 +70,7 @@ pub(crate) fn bounds(positions: &[Vec3]) -> (Vec3, Vec3) {
 /// Encodes one individual as a GLB into `out` (cleared first).
 pub fn write(content: &GlbContent<'_>, out: &mut Vec<u8>) {
     let topology = content.topology;
+    let prepared = content.rig.map(|rig| rigged::prepare(topology, rig));
     let mut root = builder::root();
     let mut bin = Bin::default();
     let mut primitives = Vec::new();
@@ -98,6 +103,12 @@ pub fn write(content: &GlbContent<'_>, out: &mut Vec<u8>) {
             let tex = data(&mut bin, &mut root, ViewData::Vec2s(uvs), Some(ARRAY), None);
             attributes.insert(Valid(json::mesh::Semantic::TexCoords(0)), tex);
         }
+        let mut targets = None;
+        if let (Some(rig), Some(prepared)) = (content.rig, &prepared) {
+            rigged::skin_attributes(&mut bin, &mut root, rig, range.clone(), &mut attributes);
+            let count = range.len();
+            targets = rigged::targets(&mut bin, &mut root, rig, prepared, primitives.len(), count);
+        }
         let indices = if positions.len() <= usize::from(u16::MAX) {
             ViewData::U16s(&p.indices)
         } else {
@@ -117,7 +128,7 @@ pub fn write(content: &GlbContent<'_>, out: &mut Vec<u8>) {
             indices: Some(indices),
             material: p.material.map(|m| json::Index::new(m as u32)),
             mode: Valid(json::mesh::Mode::Triangles),
-            targets: None,
+            targets,
         });
     }
 
@@ -128,12 +139,13 @@ pub fn write(content: &GlbContent<'_>, out: &mut Vec<u8>) {
                 json::material::PbrBaseColorFactor(rgba);
         }
     }
+    let (mesh_extras, weights) = content.rig.map(rigged::mesh_fields).unwrap_or_default();
     let mesh = root.push(json::Mesh {
         extensions: None,
-        extras: Default::default(),
+        extras: mesh_extras,
         name: Some(content.name.to_string()),
         primitives,
-        weights: None,
+        weights,
     });
     let extras = serde_json::value::to_raw_value(content.extras).ok();
     let node = root.push(json::Node {
@@ -142,11 +154,18 @@ pub fn write(content: &GlbContent<'_>, out: &mut Vec<u8>) {
         extras,
         ..Default::default()
     });
+    let mut nodes = vec![node];
+    if let (Some(rig), Some(prepared)) = (content.rig, &prepared) {
+        let (skin, roots, first_joint) = rigged::skeleton(&mut bin, &mut root, rig, prepared);
+        root.nodes[node.value()].skin = skin;
+        nodes.extend(roots);
+        rigged::clips(&mut bin, &mut root, rig, node, first_joint);
+    }
     let scene = root.push(json::Scene {
         extensions: None,
         extras: Default::default(),
         name: None,
-        nodes: vec![node],
+        nodes,
     });
     root.scene = Some(scene);
     let json_bytes = bin.finish(&mut root);
