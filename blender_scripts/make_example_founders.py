@@ -140,8 +140,11 @@ def read_obj(path):
 
 
 def read_target(path):
+    """A MakeHuman target (`index dx dy dz` lines, base.obj indexing and units),
+    gzipped (`.target.gz`) or plain (`.target`, e.g. the face units)."""
     idx, off = [], []
-    with gzip.open(path, "rt", encoding="utf-8") as f:
+    opener = gzip.open if path.endswith(".gz") else open
+    with opener(path, "rt", encoding="utf-8") as f:
         for line in f:
             s = line.split()
             if len(s) != 4 or line.startswith("#"):
@@ -274,7 +277,14 @@ read_glb = kc.read_glb
 accessor = kc.accessor
 
 
-def glb_summary(path):
+PLAIN_ATTRIBUTES = {"POSITION", "NORMAL", "TEXCOORD_0"}
+SKIN_ATTRIBUTES = {"JOINTS_0", "WEIGHTS_0"}
+
+
+def glb_summary(path, rigged=False):
+    """The primitives of a founder GLB (material, mode, indices, UVs, positions),
+    failing on anything a founder must not have. `rigged` (make_rigged_founders.py)
+    also allows a skin (JOINTS_0/WEIGHTS_0), morph targets and animations."""
     gl, binchunk = read_glb(path)
     if len(gl.get("meshes", [])) != 1:
         raise RuntimeError(f"{path}: expected one mesh, got {len(gl.get('meshes', []))}")
@@ -283,14 +293,17 @@ def glb_summary(path):
             bad = [e for e in gl.get(ext, []) if "draco" in e.lower() or "quantization" in e.lower()]
             if bad:
                 raise RuntimeError(f"{path}: unwanted extensions {bad}")
-        elif gl.get(ext):
+        elif ext == "extensionsRequired" and gl.get(ext):
             raise RuntimeError(f"{path}: unexpected {ext}")
+        elif gl.get(ext) and not rigged:
+            raise RuntimeError(f"{path}: unexpected {ext}")
+    want = PLAIN_ATTRIBUTES | (SKIN_ATTRIBUTES if rigged else set())
     prims = []
     for p in gl["meshes"][0]["primitives"]:
         attrs = p["attributes"]
-        if set(attrs) != {"POSITION", "NORMAL", "TEXCOORD_0"}:
-            raise RuntimeError(f"{path}: attributes {sorted(attrs)}, expected POSITION, NORMAL, TEXCOORD_0")
-        if p.get("targets"):
+        if set(attrs) != want:
+            raise RuntimeError(f"{path}: attributes {sorted(attrs)}, expected {', '.join(sorted(want))}")
+        if p.get("targets") and not rigged:
             raise RuntimeError(f"{path}: morph targets present")
         prims.append({
             "material": gl["materials"][p["material"]]["name"],
@@ -302,10 +315,10 @@ def glb_summary(path):
     return prims
 
 
-def check_topology(paths):
+def check_topology(paths, rigged=False):
     ref = None
     for path in paths:
-        prims = glb_summary(path)
+        prims = glb_summary(path, rigged)
         mats = [p["material"] for p in prims]
         if mats != ["skin", "eye"]:
             raise RuntimeError(f"{path}: primitives' materials are {mats}, expected ['skin', 'eye']")
