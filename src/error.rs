@@ -115,6 +115,10 @@ pub enum Error {
     /// threads, signal handlers, file notifications.
     #[error("{0}")]
     System(String),
+    /// A shard folder given to `kindred merge` is invalid (its record or
+    /// the files it lists), incomplete, or not of the same run as the others.
+    #[error("{0}")]
+    Shard(String),
 }
 
 /// The most problems printed for one error; the rest are counted.
@@ -153,6 +157,9 @@ pub mod exit {
     pub const TOOL: u8 = 6;
     /// The system refused a resource (threads, signal handlers, file watching).
     pub const SYSTEM: u8 = 7;
+    /// A shard folder given to `kindred merge` is invalid, incomplete or not
+    /// of the same run as the others.
+    pub const SHARD: u8 = 8;
 }
 
 impl Error {
@@ -165,6 +172,7 @@ impl Error {
             Error::Usage(_) => exit::USAGE,
             Error::Tool(_) => exit::TOOL,
             Error::System(_) => exit::SYSTEM,
+            Error::Shard(_) => exit::SHARD,
         }
     }
 

@@ -18,7 +18,8 @@ Exit codes:
   4  a founder mesh is missing, broken or does not match the others
   5  writing the output failed (folder, permissions, disk)
   6  Blender is missing or failed
-  7  the system refused a resource (threads, signal handlers, file watching)";
+  7  the system refused a resource (threads, signal handlers, file watching)
+  8  a shard folder given to merge is invalid, incomplete or of another run";
 
 /// Breeds families of 3D characters by simulated diploid inheritance.
 #[derive(Parser)]

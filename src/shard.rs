@@ -6,31 +6,75 @@
 //! crowd pack, pack parts (`pack/part-NNNNN.glb`); unit `u` belongs to shard
 //! `u mod N`. Genotypes are cheap, so every shard breeds the whole pedigree
 //! and writes the whole manifest, fingerprint state and zones (identical in
-//! every shard), plus [`RECORD`], which lists the files it wrote. A shard folder
-//! is swapped in whole like any output ([`crate::output`]), so a shard killed
-//! mid-way leaves no record (or the previous one): it is simply re-run. A
-//! merge checks that it has shards 0..N of one run, each complete, before it
-//! writes anything, and writes its output with the same ownership rules and
-//! atomic swap as `run` ([`crate::claim`]).
+//! every shard), plus [`RECORD`], which lists the files it wrote with their
+//! sizes and BLAKE3 hashes. A shard folder is swapped in whole like any
+//! output ([`crate::output`]), so a shard killed mid-way leaves no record (or
+//! the previous one): it is simply re-run.
+//!
+//! A merge trusts nothing in a shard folder. It checks, before it writes
+//! anything (not even the output's lock file):
+//!
+//! 1. each record on its own ([`parse_record`], a pure function): its
+//!    format, `shard < of`, `1 <= of <=` [`MAX_SHARDS`], every listed file
+//!    relative to the shard, directly inside `individuals/` or `pack/`, a
+//!    GLB named by an id, listed once;
+//! 2. the records together: shards 0..N of one run (lineage, seed, N), each
+//!    once, no file listed by two shards, the same shared files;
+//! 3. each shard's files: regular files (not symlinks, not folders, in a
+//!    real `individuals/` or `pack/` folder), of the listed size and hash.
+//!
+//! Only then does it claim the output with the same ownership rules and
+//! atomic swap as `run` ([`crate::claim`]), and hard-link (or copy) the
+//! files it checked into a fresh staging folder, never over an existing file;
+//! a file that changed between the check and the link is refused. Every
+//! refusal is [`Error::Shard`] (exit code 8) and names the shard folder and
+//! the entry.
 
+use std::collections::{BTreeMap, HashMap, HashSet};
+use std::fmt;
+use std::fs::{self, File};
+use std::io::{Read, Write};
+use std::os::unix::fs::{MetadataExt, OpenOptionsExt};
 use std::path::{Path, PathBuf};
 
+use rayon::prelude::*;
 use serde::{Deserialize, Serialize};
 
 use crate::claim::Claim;
 use crate::error::{Error, Result};
 use crate::fingerprint::STATE;
+use crate::input::{ReadError, read_limited};
+use crate::lineage::{MAX_INDIVIDUALS, is_valid_id};
 use crate::manifest::MANIFEST;
 use crate::output::{Staging, ZONES};
+use crate::paths::shown;
 
 /// The record a shard writes last: which shard of which run, and its files.
 pub const RECORD: &str = ".kindred-shard.json";
 
+/// The record's `format` field.
+pub const FORMAT: &str = "kindred.shard";
+
+/// The record's version. Version 2 added the BLAKE3 hashes and the shared
+/// files; a version-1 record (sizes only) is refused: re-run the shard.
+pub const VERSION: u32 = 2;
+
+/// The most shards of one run (`N` of `--shard K/N`, a record's `of`): the
+/// individuals limit ([`MAX_INDIVIDUALS`]), since a shard owns at least one
+/// individual or pack part to be of use.
+pub const MAX_SHARDS: usize = MAX_INDIVIDUALS;
+
+/// The largest record a merge reads: a shard of a 2,000,000-individual run
+/// lists at most that many files, about 200 bytes each.
+pub const MAX_RECORD_BYTES: u64 = 512 << 20;
+
 /// The files every shard of one run writes whole and identically; the merge
 /// checks they agree and keeps one copy.
 const SHARED: [&str; 3] = [MANIFEST, STATE, ZONES];
-/// The record's `format` field.
-const FORMAT: &str = "kindred.shard";
+
+/// The folders a shard's units are written into: one GLB per individual, or
+/// a crowd pack's parts.
+const UNIT_FOLDERS: [&str; 2] = ["individuals", "pack"];
 
 /// Shard `index` of `count` (0-based: `--shard 0/4` … `--shard 3/4`, as a
 /// Kubernetes `JOB_COMPLETION_INDEX` counts).
@@ -43,17 +87,18 @@ pub struct Shard {
 }
 
 impl Shard {
-    /// Parses `K/N` with `0 <= K < N`.
+    /// Parses `K/N` with `0 <= K < N <=` [`MAX_SHARDS`].
     pub fn parse(text: &str) -> Result<Shard> {
         let bad = || {
             Error::Usage(format!(
-                "--shard {text:?} is not K/N with 0 <= K < N (for example --shard 0/4 … --shard 3/4)"
+                "--shard {:?} is not K/N with 0 <= K < N <= {MAX_SHARDS} (for example --shard 0/4 … --shard 3/4)",
+                shown(text)
             ))
         };
         let (k, n) = text.split_once('/').ok_or_else(bad)?;
         let index: usize = k.trim().parse().map_err(|_| bad())?;
         let count: usize = n.trim().parse().map_err(|_| bad())?;
-        if count == 0 || index >= count {
+        if count == 0 || index >= count || count > MAX_SHARDS {
             return Err(bad());
         }
         Ok(Shard { index, count })
@@ -65,21 +110,273 @@ impl Shard {
     }
 }
 
-/// What [`RECORD`] holds.
-#[derive(Clone, Debug, Serialize, Deserialize, PartialEq)]
+/// One file a shard record lists.
+#[derive(Clone, Debug, Serialize, Deserialize, PartialEq, Eq)]
 #[serde(deny_unknown_fields)]
-struct Record {
-    format: String,
-    version: u32,
-    lineage: String,
-    seed: u64,
-    shard: usize,
-    of: usize,
-    /// The files this shard wrote, relative to its folder, with their sizes.
-    files: Vec<(String, u64)>,
+pub struct Entry {
+    /// The file, relative to the shard folder (`individuals/ava.glb`).
+    pub path: String,
+    /// Its size in bytes.
+    pub bytes: u64,
+    /// The BLAKE3 hash of its bytes, 64 lowercase hexadecimal digits.
+    pub blake3: String,
 }
 
-/// Writes a shard's record into its staging folder (after its files).
+/// What [`RECORD`] holds (format [`FORMAT`], version [`VERSION`]).
+#[derive(Clone, Debug, Serialize, Deserialize, PartialEq, Eq)]
+#[serde(deny_unknown_fields)]
+pub struct Record {
+    /// Always [`FORMAT`].
+    pub format: String,
+    /// Always [`VERSION`].
+    pub version: u32,
+    /// The lineage's name.
+    pub lineage: String,
+    /// The lineage's seed.
+    pub seed: u64,
+    /// This shard's 0-based index, below `of`.
+    pub shard: u64,
+    /// The number of shards of the run, 1 to [`MAX_SHARDS`].
+    pub of: u64,
+    /// The units this shard wrote (`individuals/<id>.glb` or
+    /// `pack/part-NNNNN.glb`), each once.
+    pub files: Vec<Entry>,
+    /// The files every shard writes identically (`manifest.json`,
+    /// `.kindred-state.json`, `zones.json`), each once.
+    pub shared: Vec<Entry>,
+}
+
+/// A BLAKE3 hash as the record writes it.
+fn hex(hash: &blake3::Hash) -> String {
+    hash.to_hex().to_string()
+}
+
+/// Why a listed path is not a unit a shard may write, or `None` if it is
+/// one: relative, directly inside `individuals/` or `pack/`, a GLB named by
+/// an id.
+fn bad_unit_path(path: &str) -> Option<&'static str> {
+    if path.starts_with('/') {
+        return Some("is an absolute path (a record names files relative to its shard folder)");
+    }
+    if path.split('/').any(|c| c == "..") {
+        return Some("climbs out of its folder with `..`");
+    }
+    if SHARED.contains(&path) || path == RECORD {
+        return Some(
+            "is a shared file, not one of the shard's own (a record lists those under \"shared\")",
+        );
+    }
+    let Some((folder, name)) = path.split_once('/') else {
+        return Some("is not inside individuals/ or pack/");
+    };
+    if !UNIT_FOLDERS.contains(&folder) {
+        return Some("is not inside individuals/ or pack/");
+    }
+    if name.contains('/') {
+        return Some("is not directly inside individuals/ or pack/");
+    }
+    match name.strip_suffix(".glb") {
+        Some(stem) if is_valid_id(stem) => None,
+        _ => Some("is not a GLB named by an id (individuals/<id>.glb or pack/part-NNNNN.glb)"),
+    }
+}
+
+/// Whether `text` is a BLAKE3 hash as the record writes it.
+fn is_hash(text: &str) -> bool {
+    text.len() == 64
+        && text
+            .bytes()
+            .all(|b| b.is_ascii_digit() || (b'a'..=b'f').contains(&b))
+}
+
+/// An entry quoted for a message (cut, control characters escaped).
+fn quoted(path: &str) -> String {
+    format!("{:?}", shown(path))
+}
+
+/// Parses and checks a shard record on its own, without the file system:
+/// the format and version, `1 <= of <=` [`MAX_SHARDS`], `shard < of`, a
+/// valid lineage name, every file relative to the shard, directly inside
+/// `individuals/` or `pack/` (one of them for the whole record), a GLB named
+/// by an id, listed once with a well-formed hash, and each shared file once.
+/// The error is the sentence saying what is wrong (naming the entry), to
+/// follow the shard folder's name.
+pub fn parse_record(text: &str) -> std::result::Result<Record, String> {
+    let record: Record = serde_json::from_str(text)
+        .map_err(|e| format!("its {RECORD} is not a shard record ({e})"))?;
+    if record.format != FORMAT {
+        return Err(format!(
+            "its {RECORD} has format {}, not {FORMAT:?}",
+            quoted(&record.format)
+        ));
+    }
+    if record.version != VERSION {
+        return Err(format!(
+            "its {RECORD} is a version-{} record, not version {VERSION} (a record with hashes)",
+            record.version
+        ));
+    }
+    if record.of == 0 || record.of > MAX_SHARDS as u64 {
+        return Err(format!(
+            "its {RECORD} says it is one of {} shards; a run has 1 to {MAX_SHARDS}",
+            record.of
+        ));
+    }
+    if record.shard >= record.of {
+        return Err(format!(
+            "its {RECORD} says it is shard {} of {}, but shards count from 0 to {}",
+            record.shard,
+            record.of,
+            record.of - 1
+        ));
+    }
+    if !is_valid_id(&record.lineage) {
+        return Err(format!(
+            "its {RECORD} names the lineage {}, which is not a valid lineage name",
+            quoted(&record.lineage)
+        ));
+    }
+    if record.files.len() > MAX_INDIVIDUALS {
+        return Err(format!(
+            "its {RECORD} lists {} files, more than the {MAX_INDIVIDUALS} individuals a lineage may hold",
+            record.files.len()
+        ));
+    }
+    let mut listed = HashSet::with_capacity(record.files.len());
+    let mut folder: Option<&str> = None;
+    for e in &record.files {
+        if let Some(why) = bad_unit_path(&e.path) {
+            return Err(format!(
+                "its {RECORD} lists {}, which {why}",
+                quoted(&e.path)
+            ));
+        }
+        if !listed.insert(e.path.as_str()) {
+            return Err(format!(
+                "its {RECORD} lists {} twice; a shard writes each file once",
+                quoted(&e.path)
+            ));
+        }
+        let here = e.path.split('/').next().unwrap_or_default();
+        match folder {
+            Some(f) if f != here => {
+                return Err(format!(
+                    "its {RECORD} lists {} beside files in {f}/; a shard writes GLBs or a pack, not both",
+                    quoted(&e.path)
+                ));
+            }
+            _ => folder = Some(here),
+        }
+        if !is_hash(&e.blake3) {
+            return Err(format!(
+                "its {RECORD} gives {} the hash {}, which is not 64 lowercase hexadecimal digits",
+                quoted(&e.path),
+                quoted(&e.blake3)
+            ));
+        }
+    }
+    let mut shared = HashSet::new();
+    for e in &record.shared {
+        if !SHARED.contains(&e.path.as_str()) {
+            return Err(format!(
+                "its {RECORD} lists {} as a shared file; the shared files are {}",
+                quoted(&e.path),
+                SHARED.join(", ")
+            ));
+        }
+        if !shared.insert(e.path.as_str()) {
+            return Err(format!(
+                "its {RECORD} lists the shared file {} twice",
+                quoted(&e.path)
+            ));
+        }
+        if !is_hash(&e.blake3) {
+            return Err(format!(
+                "its {RECORD} gives {} the hash {}, which is not 64 lowercase hexadecimal digits",
+                quoted(&e.path),
+                quoted(&e.blake3)
+            ));
+        }
+    }
+    if let Some(missing) = SHARED.iter().find(|s| !shared.contains(**s)) {
+        return Err(format!(
+            "its {RECORD} does not list the shared file {missing}"
+        ));
+    }
+    Ok(record)
+}
+
+/// Which file a checked entry was: its inode, size, modification time and
+/// hash, so that the link made later is known to be that file.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+struct Identity {
+    dev: u64,
+    ino: u64,
+    bytes: u64,
+    mtime: (i64, i64),
+    hash: blake3::Hash,
+}
+
+/// Why a shard's file cannot be taken.
+enum FileError {
+    /// Missing, a symlink, a folder, a FIFO...: the sentence after its name.
+    Kind(String),
+    /// The system refused to read it.
+    Io(std::io::Error),
+}
+
+impl fmt::Display for FileError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            FileError::Kind(why) => f.write_str(why),
+            FileError::Io(e) => write!(f, "cannot be read ({e})"),
+        }
+    }
+}
+
+/// Opens a regular file without following a symlink in its last component
+/// and without blocking on a FIFO.
+fn open_regular(path: &Path) -> std::result::Result<(File, fs::Metadata), FileError> {
+    let flags = rustix::fs::OFlags::NOFOLLOW | rustix::fs::OFlags::NONBLOCK;
+    let file = fs::OpenOptions::new()
+        .read(true)
+        .custom_flags(flags.bits() as i32)
+        .open(path)
+        .map_err(|e| {
+            if e.kind() == std::io::ErrorKind::NotFound {
+                FileError::Kind("is missing".into())
+            } else if e.raw_os_error() == Some(rustix::io::Errno::LOOP.raw_os_error()) {
+                FileError::Kind("is a symlink, not a regular file".into())
+            } else {
+                FileError::Io(e)
+            }
+        })?;
+    let meta = file.metadata().map_err(FileError::Io)?;
+    if meta.is_dir() {
+        return Err(FileError::Kind("is a folder, not a regular file".into()));
+    }
+    if !meta.is_file() {
+        return Err(FileError::Kind("is not a regular file".into()));
+    }
+    Ok((file, meta))
+}
+
+/// A regular file's identity, its bytes hashed.
+fn identify(path: &Path) -> std::result::Result<Identity, FileError> {
+    let (mut file, meta) = open_regular(path)?;
+    let mut hasher = blake3::Hasher::new();
+    hasher.update_reader(&mut file).map_err(FileError::Io)?;
+    Ok(Identity {
+        dev: meta.dev(),
+        ino: meta.ino(),
+        bytes: hasher.count(),
+        mtime: (meta.mtime(), meta.mtime_nsec()),
+        hash: hasher.finalize(),
+    })
+}
+
+/// Writes a shard's record into its staging folder (after its files): each
+/// file's size and hash, read back from the staging folder.
 pub fn write_record(
     staging: &Staging,
     lineage: &str,
@@ -87,60 +384,36 @@ pub fn write_record(
     shard: Shard,
     files: &[String],
 ) -> Result<()> {
-    let mut listed = Vec::with_capacity(files.len());
-    for f in files {
+    let entry = |f: &str| -> Result<Entry> {
         let path = staging.dir().join(f);
-        let len = std::fs::metadata(&path)
-            .map_err(|e| Error::io("read", &path, e))?
-            .len();
-        listed.push((f.clone(), len));
-    }
+        let id = identify(&path).map_err(|e| match e {
+            FileError::Io(e) => Error::io("read", &path, e),
+            FileError::Kind(why) => Error::io(
+                "read",
+                &path,
+                std::io::Error::new(std::io::ErrorKind::InvalidData, why),
+            ),
+        })?;
+        Ok(Entry {
+            path: f.to_string(),
+            bytes: id.bytes,
+            blake3: hex(&id.hash),
+        })
+    };
+    let listed: Vec<Entry> = files.par_iter().map(|f| entry(f)).collect::<Result<_>>()?;
+    let shared: Vec<Entry> = SHARED.iter().map(|f| entry(f)).collect::<Result<_>>()?;
     let record = Record {
         format: FORMAT.into(),
-        version: 1,
+        version: VERSION,
         lineage: lineage.into(),
         seed,
-        shard: shard.index,
-        of: shard.count,
+        shard: shard.index as u64,
+        of: shard.count as u64,
         files: listed,
+        shared,
     };
     let text = serde_json::to_string(&record).unwrap_or_default();
     staging.write(RECORD, text.as_bytes())
-}
-
-/// A hard link where the file system allows it, else a copy.
-fn link_or_copy(from: &Path, to: &Path) -> Result<()> {
-    if std::fs::hard_link(from, to).is_err() {
-        std::fs::copy(from, to).map_err(|e| Error::io("copy", from, e))?;
-    }
-    Ok(())
-}
-
-/// Whether two files hold the same bytes, read a chunk at a time.
-fn same_file(a: &Path, b: &Path) -> Result<bool> {
-    use std::io::Read;
-    let open = |p: &Path| std::fs::File::open(p).map_err(|e| Error::io("read", p, e));
-    let (mut fa, mut fb) = (open(a)?, open(b)?);
-    let len = |f: &std::fs::File, p: &Path| {
-        f.metadata()
-            .map(|m| m.len())
-            .map_err(|e| Error::io("read", p, e))
-    };
-    if len(&fa, a)? != len(&fb, b)? {
-        return Ok(false);
-    }
-    let (mut ba, mut bb) = (vec![0u8; 1 << 20], vec![0u8; 1 << 20]);
-    loop {
-        let n = fa.read(&mut ba).map_err(|e| Error::io("read", a, e))?;
-        if n == 0 {
-            return Ok(true);
-        }
-        fb.read_exact(&mut bb[..n])
-            .map_err(|e| Error::io("read", b, e))?;
-        if ba[..n] != bb[..n] {
-            return Ok(false);
-        }
-    }
 }
 
 /// What a merge did.
@@ -154,61 +427,119 @@ pub struct MergeReport {
     pub files: usize,
 }
 
-fn read_record(dir: &Path) -> Result<Record> {
-    let path = dir.join(RECORD);
-    let incomplete = |why: String| {
-        Error::Usage(format!(
-            "{} is not a complete shard ({why}); re-run its `kindred run --shard K/N --out {}` and merge again",
-            dir.display(),
-            dir.display()
-        ))
-    };
-    let text =
-        std::fs::read_to_string(&path).map_err(|e| incomplete(format!("no {RECORD}: {e}")))?;
-    let record: Record = serde_json::from_str(&text)
-        .map_err(|e| incomplete(format!("{RECORD} is not a shard record: {e}")))?;
-    if record.format != FORMAT || record.version != 1 {
-        return Err(incomplete(format!(
-            "{RECORD} is not a version-1 shard record"
-        )));
-    }
-    for (f, len) in &record.files {
-        let file = dir.join(f);
-        let actual = std::fs::metadata(&file).map(|m| m.len()).ok();
-        if actual != Some(*len) {
-            return Err(incomplete(format!("{f} is missing or has changed")));
-        }
-    }
-    Ok(record)
+/// A refusal naming the shard folder: `what` follows its name.
+fn bad_shard(dir: &Path, what: impl fmt::Display) -> Error {
+    Error::Shard(format!(
+        "the shard folder {} cannot be merged: {what}; re-run its `kindred run --shard K/N --out {}` and merge again",
+        dir.display(),
+        dir.display()
+    ))
 }
 
-/// Joins shard folders into `out`: refuses (before writing anything) a set
-/// that is not shards 0..N of one run, or holds an incomplete shard.
-pub fn merge(dirs: &[PathBuf], out: &Path) -> Result<MergeReport> {
-    if dirs.is_empty() {
-        return Err(Error::Usage("kindred merge needs the shard folders".into()));
+/// Reads and checks a shard folder's record ([`parse_record`]).
+fn read_record(dir: &Path) -> Result<Record> {
+    match fs::metadata(dir) {
+        Ok(m) if m.is_dir() => {}
+        Ok(_) => return Err(bad_shard(dir, "it is not a folder")),
+        Err(_) => {
+            return Err(bad_shard(
+                dir,
+                "it does not exist, so it is not a complete shard (its run did not finish, or did not start)",
+            ));
+        }
     }
-    let records: Vec<Record> = dirs.iter().map(|d| read_record(d)).collect::<Result<_>>()?;
-    let first = &records[0];
+    let path = dir.join(RECORD);
+    let bytes = read_limited(&path, MAX_RECORD_BYTES).map_err(|e| match e {
+        ReadError::NotFound => bad_shard(
+            dir,
+            format!("it holds no {RECORD}, so it is not a complete shard (its run did not finish)"),
+        ),
+        e => bad_shard(dir, format!("its {RECORD} {}", e.message())),
+    })?;
+    let text = String::from_utf8(bytes)
+        .map_err(|_| bad_shard(dir, format!("its {RECORD} is not UTF-8 text")))?;
+    parse_record(&text).map_err(|why| bad_shard(dir, why))
+}
+
+/// Checks a shard's files against its record (regular files in a real unit
+/// folder, the listed size and hash): their identities in record order, then
+/// the shared files' in [`SHARED`] order.
+fn check_files(dir: &Path, record: &Record) -> Result<(Vec<Identity>, Vec<Identity>)> {
+    if let Some(first) = record.files.first() {
+        let folder = first.path.split('/').next().unwrap_or_default();
+        let at = dir.join(folder);
+        match fs::symlink_metadata(&at) {
+            Ok(m) if m.is_dir() => {}
+            Ok(m) if m.file_type().is_symlink() => {
+                return Err(bad_shard(
+                    dir,
+                    format!("its {folder}/ is a symlink, not a folder of its own"),
+                ));
+            }
+            _ => return Err(bad_shard(dir, format!("it has no {folder}/ folder"))),
+        }
+    }
+    let check = |e: &Entry| -> std::result::Result<Identity, String> {
+        let id = identify(&dir.join(&e.path))
+            .map_err(|why| format!("{} (listed in its {RECORD}) {why}", quoted(&e.path)))?;
+        if id.bytes != e.bytes {
+            return Err(format!(
+                "{} is {} bytes, but its {RECORD} lists {} bytes: it changed after the shard's run",
+                quoted(&e.path),
+                id.bytes,
+                e.bytes
+            ));
+        }
+        if hex(&id.hash) != e.blake3 {
+            return Err(format!(
+                "{} does not hold the bytes its {RECORD} lists (its BLAKE3 hash differs): it changed after the shard's run",
+                quoted(&e.path)
+            ));
+        }
+        Ok(id)
+    };
+    // In parallel, but the first problem in record order is the one reported.
+    let results: Vec<_> = record.files.par_iter().map(check).collect();
+    let mut files = Vec::with_capacity(results.len());
+    for r in results {
+        files.push(r.map_err(|why| bad_shard(dir, why))?);
+    }
+    let mut shared = Vec::with_capacity(SHARED.len());
+    for name in SHARED {
+        let e = record
+            .shared
+            .iter()
+            .find(|e| e.path == name)
+            .ok_or_else(|| bad_shard(dir, format!("its {RECORD} does not list {name}")))?;
+        shared.push(check(e).map_err(|why| bad_shard(dir, why))?);
+    }
+    Ok((files, shared))
+}
+
+/// Checks that the records are shards 0..N of one run, each once, with the
+/// same shared files, no unit listed by two of them, and all GLBs or all a
+/// pack.
+fn check_together<'a>(dirs: &'a [PathBuf], records: &'a [Record]) -> Result<()> {
+    let (first_dir, first) = (&dirs[0], &records[0]);
     let n = first.of;
-    let mut seen: Vec<Option<&Path>> = vec![None; n];
-    for (dir, r) in dirs.iter().zip(&records) {
+    let mut seen: BTreeMap<u64, &Path> = BTreeMap::new();
+    for (dir, r) in dirs.iter().zip(records) {
         if (r.lineage.as_str(), r.seed, r.of) != (first.lineage.as_str(), first.seed, n) {
-            return Err(Error::Usage(format!(
+            return Err(Error::Shard(format!(
                 "{} is shard {}/{} of lineage {:?} (seed {}), but {} is of {:?} (seed {}) in {} shards; merge the shards of one run",
                 dir.display(),
                 r.shard,
                 r.of,
                 r.lineage,
                 r.seed,
-                dirs[0].display(),
+                first_dir.display(),
                 first.lineage,
                 first.seed,
                 n
             )));
         }
-        if let Some(other) = seen[r.shard].replace(dir) {
-            return Err(Error::Usage(format!(
+        if let Some(other) = seen.insert(r.shard, dir) {
+            return Err(Error::Shard(format!(
                 "{} and {} are both shard {}/{n}; give each shard once",
                 other.display(),
                 dir.display(),
@@ -216,56 +547,247 @@ pub fn merge(dirs: &[PathBuf], out: &Path) -> Result<MergeReport> {
             )));
         }
     }
-    let missing: Vec<String> = (0..n)
-        .filter(|&k| seen[k].is_none())
-        .map(|k| format!("{k}/{n}"))
-        .collect();
-    if !missing.is_empty() {
-        return Err(Error::Usage(format!(
+    if seen.len() as u64 != n {
+        const SHOWN: usize = 10;
+        let missing: Vec<u64> = (0..n)
+            .filter(|k| !seen.contains_key(k))
+            .take(SHOWN + 1)
+            .collect();
+        let mut list: Vec<String> = missing
+            .iter()
+            .take(SHOWN)
+            .map(|k| format!("{k}/{n}"))
+            .collect();
+        if missing.len() > SHOWN {
+            list.push(format!("… ({} in all)", n - seen.len() as u64));
+        }
+        return Err(Error::Shard(format!(
             "shard {} missing: run `kindred run --shard K/{n}` for it and merge all {n} shard folders",
-            missing.join(", ")
+            list.join(", ")
         )));
     }
-    // The shared files are the same in every shard of one run (compared in
-    // chunks: a million individuals' manifest is 2 GB).
-    for dir in &dirs[1..] {
+    for (dir, r) in dirs.iter().zip(records).skip(1) {
         for name in SHARED {
-            if !same_file(&dirs[0].join(name), &dir.join(name))? {
-                return Err(Error::Usage(format!(
+            let of = |r: &'a Record| r.shared.iter().find(|e| e.path == name);
+            if of(r) != of(first) {
+                return Err(Error::Shard(format!(
                     "{} and {} hold different {name}: they are shards of different runs (inputs changed between them); re-run every shard",
-                    dirs[0].display(),
+                    first_dir.display(),
                     dir.display()
                 )));
             }
         }
     }
+    let mut owner: HashMap<&str, &Path> = HashMap::new();
+    let mut folders: Option<(&str, &Path)> = None;
+    for (dir, r) in dirs.iter().zip(records) {
+        for e in &r.files {
+            if let Some(other) = owner.insert(e.path.as_str(), dir) {
+                return Err(Error::Shard(format!(
+                    "{} and {} both list {} in their {RECORD}; a file belongs to one shard, so re-run both",
+                    other.display(),
+                    dir.display(),
+                    quoted(&e.path)
+                )));
+            }
+        }
+        if let Some(e) = r.files.first() {
+            let folder = e.path.split('/').next().unwrap_or_default();
+            match folders {
+                Some((f, other)) if f != folder => {
+                    return Err(Error::Shard(format!(
+                        "{} holds {f}/ files but {} holds {folder}/ files: merge the shards of one run",
+                        other.display(),
+                        dir.display()
+                    )));
+                }
+                _ => folders = Some((folder, dir)),
+            }
+        }
+    }
+    Ok(())
+}
 
+/// Puts a checked file into the staging folder: a hard link where the file
+/// system allows it (then checked to be the very file that was hashed),
+/// else a copy hashed as it is made. Never writes over an existing file.
+fn place(shard: &Path, from: &Path, to: &Path, id: &Identity) -> Result<()> {
+    let changed = || {
+        bad_shard(
+            shard,
+            format!("{} changed while the merge read it", from.display()),
+        )
+    };
+    match fs::hard_link(from, to) {
+        Ok(()) => {
+            let m = fs::symlink_metadata(to).map_err(|e| Error::io("read", to, e))?;
+            if (m.dev(), m.ino(), m.len(), (m.mtime(), m.mtime_nsec()))
+                != (id.dev, id.ino, id.bytes, id.mtime)
+            {
+                return Err(changed());
+            }
+            Ok(())
+        }
+        Err(e) if e.kind() == std::io::ErrorKind::AlreadyExists => Err(Error::io("create", to, e)),
+        Err(_) => {
+            let (mut src, _) = open_regular(from)
+                .map_err(|why| bad_shard(shard, format!("{} {why}", from.display())))?;
+            let mut dst = fs::OpenOptions::new()
+                .write(true)
+                .create_new(true)
+                .open(to)
+                .map_err(|e| Error::io("create", to, e))?;
+            let mut hasher = blake3::Hasher::new();
+            let mut buffer = vec![0u8; 1 << 20];
+            loop {
+                let n = src
+                    .read(&mut buffer)
+                    .map_err(|e| Error::io("read", from, e))?;
+                if n == 0 {
+                    break;
+                }
+                hasher.update(&buffer[..n]);
+                dst.write_all(&buffer[..n])
+                    .map_err(|e| Error::io("write", to, e))?;
+            }
+            if hasher.finalize() != id.hash {
+                return Err(changed());
+            }
+            Ok(())
+        }
+    }
+}
+
+/// Joins shard folders into `out`: refuses (before writing anything) a set
+/// that is not shards 0..N of one run, or holds an invalid or incomplete
+/// shard (see the module documentation for every check).
+pub fn merge(dirs: &[PathBuf], out: &Path) -> Result<MergeReport> {
+    if dirs.is_empty() {
+        return Err(Error::Usage("kindred merge needs the shard folders".into()));
+    }
+    // 1. Each record on its own, 2. together (both cheap), 3. each shard's
+    // files (every byte read once). Nothing is written before the claim.
+    let records: Vec<Record> = dirs.iter().map(|d| read_record(d)).collect::<Result<_>>()?;
+    check_together(dirs, &records)?;
+    let checked: Vec<(Vec<Identity>, Vec<Identity>)> = dirs
+        .iter()
+        .zip(&records)
+        .map(|(d, r)| check_files(d, r))
+        .collect::<Result<_>>()?;
+
+    let first = &records[0];
     let claim = Claim::take_for_merge(out, &first.lineage, dirs, &mut |m| eprintln!("{m}"))?;
     let staging = Staging::begin(&claim)?;
     let pack = records
         .iter()
         .flat_map(|r| &r.files)
-        .any(|(f, _)| f.starts_with("pack/"));
+        .any(|e| e.path.starts_with("pack/"));
     if pack {
         let folder = staging.dir().join("pack");
-        std::fs::create_dir(&folder).map_err(|e| Error::io("create", &folder, e))?;
+        fs::create_dir(&folder).map_err(|e| Error::io("create", &folder, e))?;
         let individuals = staging.dir().join("individuals");
-        std::fs::remove_dir(&individuals).map_err(|e| Error::io("remove", &individuals, e))?;
+        fs::remove_dir(&individuals).map_err(|e| Error::io("remove", &individuals, e))?;
     }
     let mut files = 0;
-    for (dir, r) in dirs.iter().zip(&records) {
-        for (f, _) in &r.files {
-            link_or_copy(&dir.join(f), &staging.dir().join(f))?;
+    for ((dir, r), (ids, _)) in dirs.iter().zip(&records).zip(&checked) {
+        for (e, id) in r.files.iter().zip(ids) {
+            place(dir, &dir.join(&e.path), &staging.dir().join(&e.path), id)?;
             files += 1;
         }
     }
-    for name in SHARED {
-        link_or_copy(&dirs[0].join(name), &staging.dir().join(name))?;
+    for (name, id) in SHARED.iter().zip(&checked[0].1) {
+        place(&dirs[0], &dirs[0].join(name), &staging.dir().join(name), id)?;
     }
     staging.commit()?;
     Ok(MergeReport {
         lineage: first.lineage.clone(),
-        shards: n,
+        shards: records.len(),
         files,
     })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    const HASH: &str = "af1349b9f5f9a1a6a0404dea36dcc9499bcb25c9adc112b7cc9a93cae41f3262";
+
+    fn record(files: &[&str]) -> String {
+        let entry = |p: &str| serde_json::json!({ "path": p, "bytes": 0, "blake3": HASH });
+        serde_json::json!({
+            "format": FORMAT,
+            "version": VERSION,
+            "lineage": "case1",
+            "seed": 1,
+            "shard": 0,
+            "of": 2,
+            "files": files.iter().map(|p| entry(p)).collect::<Vec<_>>(),
+            "shared": SHARED.iter().map(|p| entry(p)).collect::<Vec<_>>(),
+        })
+        .to_string()
+    }
+
+    #[test]
+    fn a_record_names_units_inside_its_folders_once() {
+        let ok = parse_record(&record(&["individuals/ava.glb", "individuals/eli.glb"]));
+        assert!(ok.is_ok(), "{ok:?}");
+        assert!(parse_record(&record(&["pack/part-00000.glb"])).is_ok());
+        for (files, says) in [
+            (&["/home/me/notes.txt"][..], "absolute"),
+            (&["../x.glb"][..], "`..`"),
+            (&["individuals/../../x.glb"][..], "`..`"),
+            (&["individuals/a.glb", "individuals/a.glb"][..], "twice"),
+            (&["manifest.json"][..], "shared file"),
+            (&[".kindred-shard.json"][..], "shared file"),
+            (&["notes.txt"][..], "not inside"),
+            (&["viewer/x.glb"][..], "not inside"),
+            (&["individuals/sub/x.glb"][..], "not directly inside"),
+            (&["individuals/"][..], "not a GLB"),
+            (&["individuals/.x.glb"][..], "not a GLB"),
+            (&["individuals/a.txt"][..], "not a GLB"),
+            (
+                &["individuals/a.glb", "pack/part-00000.glb"][..],
+                "not both",
+            ),
+        ] {
+            let e = parse_record(&record(files)).expect_err(files[0]);
+            assert!(e.contains(says), "{files:?}: {e}");
+        }
+    }
+
+    #[test]
+    fn a_record_bounds_its_shard_and_count() {
+        let with = |shard: &str, of: &str| {
+            record(&[])
+                .replace("\"shard\":0", &format!("\"shard\":{shard}"))
+                .replace("\"of\":2", &format!("\"of\":{of}"))
+        };
+        assert!(parse_record(&with("1", "2")).is_ok());
+        assert!(parse_record(&with("2", "2")).is_err());
+        assert!(parse_record(&with("0", "0")).is_err());
+        assert!(parse_record(&with("0", "1000000000000")).is_err());
+        assert!(parse_record(&with("0", "18446744073709551615")).is_err());
+        assert!(parse_record(&with("0", "18446744073709551616")).is_err());
+        assert!(parse_record(&with("-1", "2")).is_err());
+        assert!(Shard::parse("0/1000000000000").is_err());
+        assert!(Shard::parse(&format!("0/{MAX_SHARDS}")).is_ok());
+        assert!(Shard::parse(&format!("0/{}", MAX_SHARDS + 1)).is_err());
+    }
+
+    #[test]
+    fn a_record_lists_well_formed_hashes_and_every_shared_file() {
+        let bad = record(&["individuals/a.glb"]).replacen(HASH, "xyz", 1);
+        assert!(
+            parse_record(&bad)
+                .expect_err("hash")
+                .contains("hexadecimal")
+        );
+        let v1 = record(&[]).replace("\"version\":2", "\"version\":1");
+        assert!(parse_record(&v1).expect_err("v1").contains("version-1"));
+        let text = record(&[]);
+        let mut value: serde_json::Value = serde_json::from_str(&text).expect("json");
+        value["shared"].as_array_mut().expect("array").pop();
+        let e = parse_record(&value.to_string()).expect_err("shared");
+        assert!(e.contains("does not list the shared file"), "{e}");
+    }
 }
