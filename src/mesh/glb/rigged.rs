@@ -74,7 +74,14 @@ pub(super) fn prepare(topology: &Topology, rig: &RigContent<'_>) -> Prepared {
     let inverse = rig
         .skin
         .as_ref()
-        .map(|s| s.bind.iter().map(Mat4::inverse).collect())
+        // As affine maps, so the last row stays exactly 0 0 0 1 (a general
+        // 4x4 inverse leaves 0.99999988 there, which glTF forbids).
+        .map(|s| {
+            s.bind
+                .iter()
+                .map(|b| Mat4::from(glam::Affine3A::from_mat4(*b).inverse()))
+                .collect()
+        })
         .unwrap_or_default();
     Prepared { local, inverse }
 }

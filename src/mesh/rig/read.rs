@@ -148,7 +148,7 @@ fn read_skin(
                 row.to_array()
             )));
         }
-        bind.push(m.inverse());
+        bind.push(Mat4::from(glam::Affine3A::from_mat4(*m).inverse()));
     }
     let influences = read_influences(mesh, ranges, joints.len(), blob)?;
     Ok(Skin {
