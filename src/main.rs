@@ -234,6 +234,11 @@ enum Command {
         /// The port for --serve (0: any free port).
         #[arg(long, default_value_t = 8765)]
         port: u16,
+        /// How long --serve waits for a request head, and for a client to
+        /// read, in milliseconds (default 10000; the tests shorten it).
+        #[arg(long, hide = true, requires = "serve", value_name = "MS",
+              value_parser = clap::value_parser!(u64).range(1..=3_600_000))]
+        serve_timeout_ms: Option<u64>,
     },
     /// Show an individual's genotype, where each allele came from, what is
     /// expressed and what is carried hidden.
@@ -391,12 +396,14 @@ fn run_cli() -> ExitCode {
             file_meshes,
             serve,
             port,
+            serve_timeout_ms,
         } => commands::view(
             &commands::ViewOptions {
                 output,
                 followed,
                 file_meshes,
                 serve: serve.then_some(port),
+                serve_timeout: serve_timeout_ms.map(std::time::Duration::from_millis),
             },
             &mut out,
         ),

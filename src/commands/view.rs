@@ -18,6 +18,8 @@ pub struct ViewOptions {
     pub file_meshes: bool,
     /// Serve on this port after writing.
     pub serve: Option<u16>,
+    /// The server's timeout (default: [`crate::viewer::serve::Limits`]'s).
+    pub serve_timeout: Option<std::time::Duration>,
 }
 
 /// Writes (and serves) the viewer; says where on `out`.
@@ -38,7 +40,11 @@ pub fn view(options: &ViewOptions, out: &mut dyn Write) -> Result<()> {
     .map_err(io)?;
     if let Some(port) = options.serve {
         out.flush().map_err(io)?;
-        crate::viewer::serve(&options.output, port, &mut |url| {
+        let mut limits = crate::viewer::serve::Limits::default();
+        if let Some(t) = options.serve_timeout {
+            limits.timeout = t;
+        }
+        crate::viewer::serve::serve_with(&options.output, port, limits, &mut |url| {
             // Printed on stdout so that scripts and tests can read the port.
             println!("serving {url} (Ctrl-C to stop)");
         })?;

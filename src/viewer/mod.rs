@@ -3,7 +3,7 @@
 //! origins and hidden alleles as inline JSON) and `OUT/viewer/` (the
 //! three.js bundle built from `viewer/` at the repository root, embedded in
 //! the binary; the zones of the shape genes as a script), and can serve the
-//! folder on localhost ([`serve`]).
+//! folder on localhost ([`serve()`], hardened in [`mod@serve`]).
 //!
 //! Nothing is fetched at page load but the page and its two scripts: a GLB
 //! is read when its individual is clicked, so a 10,000-individual output
@@ -18,7 +18,7 @@
 //! A part is read once for everyone in it, and `--file-meshes` wraps each
 //! part once (named by the first individual in it).
 
-mod serve;
+pub mod serve;
 
 pub use serve::serve;
 

@@ -17,6 +17,7 @@ mod perf;
 mod population;
 mod population_lineage;
 mod run;
+mod serve;
 mod shard;
 mod support;
 mod surface;

@@ -294,7 +294,7 @@ fn a_pack_page_offers_the_crowd_and_wraps_each_part_once() {
 
 fn get(address: &str, target: &str) -> (String, Vec<u8>) {
     let mut stream = std::net::TcpStream::connect(address).expect("connect");
-    write!(stream, "GET {target} HTTP/1.1\r\nHost: x\r\n\r\n").expect("send");
+    write!(stream, "GET {target} HTTP/1.1\r\nHost: {address}\r\n\r\n").expect("send");
     let mut bytes = Vec::new();
     stream.read_to_end(&mut bytes).expect("read");
     let split = bytes
