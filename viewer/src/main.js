@@ -1,13 +1,15 @@
 // kindred's web viewer: the pedigree chart (inline SVG written by kindred),
 // a gene picker that recolours it, and one or two three.js views of the
 // individuals clicked, with their genotype, origins and hidden alleles;
-// for a crowd pack, the whole crowd as instances (crowd.js).
+// for a crowd pack, the whole crowd as instances (crowd.js); a rigged
+// individual's clips and blendshapes (rig.js).
 import * as THREE from 'three';
 import { GLTFLoader } from 'three/examples/jsm/loaders/GLTFLoader.js';
 import { meshBytes, loadPart, loadZones } from './meshes.js';
 import { individual } from './pack.js';
 import { Crowd } from './crowd.js';
 import { fitCanvas, stage } from './canvas.js';
+import { Rig } from './rig.js';
 
 const data = JSON.parse(document.getElementById('kindred-data').textContent);
 const people = data.people;
@@ -138,6 +140,7 @@ class View {
     this.person = null;
     this.angle = 0;
     this.token = 0;
+    this.rig = new Rig(root, () => this.render());
     let drag = null;
     this.canvas.addEventListener('pointerdown', (e) => { drag = e.clientX; });
     window.addEventListener('pointerup', () => { drag = null; });
@@ -166,6 +169,7 @@ class View {
     this.info.replaceChildren(infoPanel(person));
     say(`loading ${person.id}`);
     let model;
+    let clips = [];
     if (data.crowd) {
       // A pack: the person's node evaluated from their part.
       const part = await loadPart(person, firstWith.get(person.mesh), data.fileMeshes);
@@ -174,10 +178,13 @@ class View {
       model = individual(part, node);
     } else {
       const bytes = await meshBytes(person, index, data.fileMeshes);
-      model = (await loader.parseAsync(bytes, '')).scene;
+      const gltf = await loader.parseAsync(bytes, '');
+      model = gltf.scene;
+      clips = gltf.animations;
     }
     if (token !== this.token) return;
     if (this.model) {
+      this.rig.detach();
       this.scene.remove(this.model);
       this.model.traverse((o) => { if (o.geometry) o.geometry.dispose(); });
     }
@@ -186,6 +193,7 @@ class View {
     this.scene.add(this.model);
     this.person = person;
     this.frame();
+    this.rig.attach(this.model, clips);
     await this.highlight(currentTrait && currentTrait.gene);
     this.render();
     this.root.dataset.loaded = person.id;
@@ -464,6 +472,10 @@ if (data.crowd) {
     screen: (id) => crowd.screenOf(person(id)),
   };
 }
+
+// The test build's entry (test.js) reaches the views through these; the
+// production bundle (entry main.js) exports nothing.
+export { viewA, viewB };
 
 function individualPositions(group) {
   const out = [];
