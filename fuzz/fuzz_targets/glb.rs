@@ -47,6 +47,7 @@ fuzz_target!(|data: &[u8]| {
         name: "fuzz",
         extras: &extras,
         colours: &[(0, [0.5, 0.5, 0.5, 1.0])],
+        rig: None,
     };
     let mut bytes = Vec::new();
     glb::write(&content, &mut bytes);

@@ -16,6 +16,7 @@ mod pedigree;
 mod perf;
 mod population;
 mod population_lineage;
+mod posed;
 mod run;
 mod serve;
 mod shard;

@@ -8,10 +8,10 @@
 
 use glam::{Quat, Vec3};
 use kindred::lineage::Lineage;
-use kindred::mesh::MeshFile;
 use kindred::mesh::assets::{Assets, load_assets, model};
 use kindred::mesh::model::Model;
 use kindred::mesh::quality::{SurfaceProbe, quantile};
+use kindred::mesh::{MeshFile, Topology};
 
 use crate::support::{lineage_str, read};
 
@@ -24,7 +24,7 @@ const STRETCH_P99: f32 = 0.3;
 const EYE_SLACK: f32 = 0.001;
 
 /// Figures of one child.
-struct Figures {
+pub struct Figures {
     id: String,
     roughness: f32,
     stretch_p99: f32,
@@ -32,38 +32,11 @@ struct Figures {
     eye_excess: f32,
 }
 
-/// Expresses every child of `lineage` with `model` and measures it against
-/// `founders`; returns the founders' roughest value and each child's figures.
-fn measure(lineage: &Lineage, model: &Model, founders: &[MeshFile]) -> (f32, Vec<Figures>) {
-    let meshes: Vec<&[Vec3]> = founders.iter().map(|f| f.positions.as_slice()).collect();
-    assert!(
-        meshes.len() >= 2,
-        "fixture: {} founder meshes",
-        meshes.len()
-    );
-    let probe = SurfaceProbe::new(&model.topology, &meshes, &["eye".to_string()]);
-    assert!(
-        probe.head_vertices() > 1000,
-        "fixture: only {} head vertices",
-        probe.head_vertices()
-    );
-    assert_eq!(probe.eye_count(), 2, "fixture: two eyeballs expected");
-    let roughest = meshes
-        .iter()
-        .map(|m| probe.roughness(m).0)
-        .fold(0f32, f32::max);
-    // The founders' range of eye offsets, per eye and axis.
-    let offsets: Vec<Vec<Vec3>> = meshes.iter().map(|m| probe.eye_offsets(m)).collect();
-    let lo: Vec<Vec3> = (0..2)
-        .map(|e| offsets.iter().fold(Vec3::INFINITY, |a, o| a.min(o[e])))
-        .collect();
-    let hi: Vec<Vec3> = (0..2)
-        .map(|e| offsets.iter().fold(Vec3::NEG_INFINITY, |a, o| a.max(o[e])))
-        .collect();
-
+/// Expresses every child of `lineage` with `model`: `(id, positions)`.
+fn children(lineage: &Lineage, model: &Model) -> Vec<(String, Vec<Vec3>)> {
     let family = lineage.breed();
     let (mut pos, mut nor) = (Vec::new(), Vec::new());
-    let mut figures = Vec::new();
+    let mut out = Vec::new();
     for p in 0..lineage.pedigree.persons.len() {
         if lineage.pedigree.is_founder(p) {
             continue;
@@ -76,31 +49,79 @@ fn measure(lineage: &Lineage, model: &Model, founders: &[MeshFile]) -> (f32, Vec
             &mut pos,
             &mut nor,
         );
-        let stretch = probe.stretch(&pos);
-        let eye_excess = probe
-            .eye_offsets(&pos)
-            .iter()
-            .enumerate()
-            .map(|(e, o)| (lo[e] - *o).max(*o - hi[e]).max(Vec3::ZERO).max_element())
-            .fold(0f32, f32::max);
-        figures.push(Figures {
-            id: lineage.pedigree.persons[p].id.clone(),
-            roughness: probe.roughness(&pos).0,
-            stretch_p99: quantile(&stretch, 0.99),
-            stretch_max: stretch.last().copied().unwrap_or(0.0),
-            eye_excess,
-        });
+        out.push((lineage.pedigree.persons[p].id.clone(), pos.clone()));
     }
+    out
+}
+
+/// Measures each of `children` (`(id, positions)`) against the founders'
+/// meshes `founders`; returns the founders' roughest value and each child's
+/// figures.
+pub fn measure(
+    topology: &Topology,
+    founders: &[&[Vec3]],
+    children: &[(String, Vec<Vec3>)],
+) -> (f32, Vec<Figures>) {
+    assert!(
+        founders.len() >= 2,
+        "fixture: {} founder meshes",
+        founders.len()
+    );
+    let probe = SurfaceProbe::new(topology, founders, &["eye".to_string()]);
+    assert!(
+        probe.head_vertices() > 1000,
+        "fixture: only {} head vertices",
+        probe.head_vertices()
+    );
+    assert_eq!(probe.eye_count(), 2, "fixture: two eyeballs expected");
+    let roughest = founders
+        .iter()
+        .map(|m| probe.roughness(m).0)
+        .fold(0f32, f32::max);
+    // The founders' range of eye offsets, per eye and axis.
+    let offsets: Vec<Vec<Vec3>> = founders.iter().map(|m| probe.eye_offsets(m)).collect();
+    let lo: Vec<Vec3> = (0..2)
+        .map(|e| offsets.iter().fold(Vec3::INFINITY, |a, o| a.min(o[e])))
+        .collect();
+    let hi: Vec<Vec3> = (0..2)
+        .map(|e| offsets.iter().fold(Vec3::NEG_INFINITY, |a, o| a.max(o[e])))
+        .collect();
+    let figures = children
+        .iter()
+        .map(|(id, pos)| {
+            let stretch = probe.stretch(pos);
+            let eye_excess = probe
+                .eye_offsets(pos)
+                .iter()
+                .enumerate()
+                .map(|(e, o)| (lo[e] - *o).max(*o - hi[e]).max(Vec3::ZERO).max_element())
+                .fold(0f32, f32::max);
+            Figures {
+                id: id.clone(),
+                roughness: probe.roughness(pos).0,
+                stretch_p99: quantile(&stretch, 0.99),
+                stretch_max: stretch.last().copied().unwrap_or(0.0),
+                eye_excess,
+            }
+        })
+        .collect();
     (roughest, figures)
 }
 
-/// Asserts the limits on every child, printing the figures of all of them.
+/// Asserts the limits on every child of `lineage`, printing the figures of
+/// all of them.
 fn assert_seamless(what: &str, lineage: &Lineage, model: &Model, founders: &[MeshFile]) {
-    let (roughest, figures) = measure(lineage, model, founders);
+    let meshes: Vec<&[Vec3]> = founders.iter().map(|f| f.positions.as_slice()).collect();
+    let (roughest, figures) = measure(&model.topology, &meshes, &children(lineage, model));
+    assert_figures(what, roughest, &figures);
+}
+
+/// Asserts the limits on every child's figures, printing all of them.
+pub fn assert_figures(what: &str, roughest: f32, figures: &[Figures]) {
     assert!(!figures.is_empty(), "{what}: no children");
     let mut report = format!("{what}: roughest founder {roughest:.3}\n");
     let mut failures = Vec::new();
-    for f in &figures {
+    for f in figures {
         report.push_str(&format!(
             "  {:8} roughness {:.3} ({:.2}x)  stretch p99 {:.4} max {:.3}  eyes +{:.2} mm\n",
             f.id,

@@ -7,6 +7,8 @@
 //!   set of target names), every difference named;
 //! - [`fit`]: the joint regressor, each joint a fixed sparse linear function
 //!   of the vertices that reproduces every founder's joint;
+//! - [`pose`]: a clip sampled and the mesh skinned, as engines pose it (for
+//!   measuring posed surfaces);
 //! - [`inherit`]: the lineage's [`RigModel`], which gives any child its
 //!   skeleton fitted to its own body, its body founder's skin weights, its
 //!   blendshapes mixed like local features, and the clips retargeted to its
@@ -20,6 +22,7 @@
 pub mod compare;
 pub mod fit;
 pub mod inherit;
+pub mod pose;
 pub mod read;
 
 use glam::{Mat4, Quat, Vec3};

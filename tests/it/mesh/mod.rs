@@ -116,7 +116,7 @@ pub(super) fn mean(meshes: &[&MeshFile]) -> Vec<Vec3> {
 }
 
 /// Shape expressions of a genotype homozygous for `founder`'s alleles.
-pub(super) fn homozygous(l: &Lineage, founder: &str) -> Vec<(GeneIndex, ShapeExpression)> {
+pub(crate) fn homozygous(l: &Lineage, founder: &str) -> Vec<(GeneIndex, ShapeExpression)> {
     l.genome
         .genes
         .iter()
@@ -132,14 +132,14 @@ pub(super) fn homozygous(l: &Lineage, founder: &str) -> Vec<(GeneIndex, ShapeExp
         .collect()
 }
 
-pub(super) fn founder_sex(l: &Lineage, id: &str) -> Sex {
+pub(crate) fn founder_sex(l: &Lineage, id: &str) -> Sex {
     match l.pedigree.persons[person(l, id)].kind {
         kindred::genetics::pedigree::PersonKind::Founder { sex, .. } => sex,
         _ => panic!("{id} is not a founder"),
     }
 }
 
-pub(super) fn bbox_diagonal(p: &[Vec3]) -> f32 {
+pub(crate) fn bbox_diagonal(p: &[Vec3]) -> f32 {
     let lo = p.iter().fold(Vec3::splat(f32::INFINITY), |a, b| a.min(*b));
     let hi = p
         .iter()
