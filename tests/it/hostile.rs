@@ -309,35 +309,67 @@ fn a_valid_lineage_of_many_founders_married_to_one_checks() {
 // ------------------------------------------------------ dropped features
 
 #[test]
-fn check_and_run_warn_about_what_kindred_drops() {
+fn check_warns_about_a_node_transform_and_refuses_broken_rigs() {
     let (tmp, path) = temp_lineage(|g| g.replace("meshes/b_female.glb", "meshes/rigged.glb"));
     let a = std::fs::read(tmp.path().join("meshes/a_male.glb")).expect("a");
-    let rigged = patch_json(&a, |j| {
-        j["nodes"][0]["scale"] = serde_json::json!([2.0, 2.0, 2.0]);
-        j["meshes"][0]["primitives"][0]["targets"] = serde_json::json!([{ "POSITION": 0 }]);
-        j["meshes"][0]["weights"] = serde_json::json!([1.0]);
-        j["skins"] = serde_json::json!([{ "joints": [0] }]);
-        j["animations"] = serde_json::json!([{
-            "channels": [{ "sampler": 0, "target": { "node": 0, "path": "scale" } }],
-            "samplers": [{ "input": 2, "output": 0 }],
-        }]);
-    });
-    std::fs::write(tmp.path().join("meshes/rigged.glb"), rigged).expect("write");
+    let write = |edit: &dyn Fn(&mut serde_json::Value)| {
+        std::fs::write(tmp.path().join("meshes/rigged.glb"), patch_json(&a, edit)).expect("write");
+    };
+    // A transform on the mesh's node is read past, with a warning.
+    write(&|j| j["nodes"][0]["scale"] = serde_json::json!([2.0, 2.0, 2.0]));
     let r = kindred(&["check", s(&path)]);
     assert_eq!(r.code, 0, "{}", r.stderr);
-    for needle in [
-        "1 skin (an armature), which kindred drops",
-        "1 animation, which kindred drops",
-        "1 morph target (shape keys), which kindred drops",
-        "scale [2.0, 2.0, 2.0]) that kindred does not apply",
-    ] {
-        assert!(r.stdout.contains(needle), "{needle}: {}", r.stdout);
-    }
+    assert!(
+        r.stdout
+            .contains("scale [2.0, 2.0, 2.0]) that kindred does not apply"),
+        "{}",
+        r.stdout
+    );
     let out = tmp.path().join("out");
     let r = kindred(&["run", "-q", s(&path), "--out", s(&out)]);
     assert_eq!(r.code, 0, "{}", r.stderr);
+    assert!(r.stderr.contains("warning: "), "{}", r.stderr);
+    // Rigs kindred cannot carry are refused, naming the file and the part.
+    let broken: [(&dyn Fn(&mut serde_json::Value), &str); 3] = [
+        (
+            &|j| {
+                j["animations"] = serde_json::json!([{
+                    "channels": [{ "sampler": 0, "target": { "node": 0, "path": "scale" } }],
+                    "samplers": [{ "input": 2, "output": 0 }],
+                }]);
+            },
+            "a key time accessor has the unsupported type",
+        ),
+        (&|j| j["skins"] = serde_json::json!([{ "joints": [0] }]), ""),
+        (
+            &|j| {
+                j["nodes"][0]["skin"] = serde_json::json!(0);
+                j["skins"] = serde_json::json!([{ "joints": [0] }]);
+            },
+            "has no JOINTS_0/WEIGHTS_0 although the mesh has a skin",
+        ),
+    ];
+    for (edit, needle) in broken {
+        write(edit);
+        let r = kindred(&["check", s(&path)]);
+        if needle.is_empty() {
+            // A skin no node uses skins nothing: the mesh is plain.
+            assert_eq!(r.code, 0, "{}", r.stderr);
+            continue;
+        }
+        assert_eq!(r.code, 4, "{needle}: {}", r.stderr);
+        assert!(
+            r.stderr.contains("rigged.glb") && r.stderr.contains(needle),
+            "{needle}: {}",
+            r.stderr
+        );
+    }
+    // A morph target on one primitive only.
+    write(&|j| j["meshes"][0]["primitives"][0]["targets"] = serde_json::json!([{ "POSITION": 0 }]));
+    let r = kindred(&["check", s(&path)]);
+    assert_eq!(r.code, 4, "{}", r.stderr);
     assert!(
-        r.stderr.contains("warning: ") && r.stderr.contains("morph target"),
+        r.stderr.contains("rigged.glb") && r.stderr.contains("different numbers of morph targets"),
         "{}",
         r.stderr
     );

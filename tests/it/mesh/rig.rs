@@ -393,3 +393,118 @@ fn every_rigged_individual_passes_the_validator_without_warnings() {
         assert_eq!(mesh.rig.clips[0].name, "bend");
     }
 }
+
+/// Runs the rigged drop folder with founder `k` edited by `edit`; asserts
+/// exit 4, a message holding every one of `needles`, and no output.
+fn refused(k: usize, edit: &dyn Fn(&mut MeshFile), needles: &[&str]) {
+    let dir = rigged_drop(&|i, m| {
+        if i == k {
+            edit(m)
+        }
+    });
+    let out = dir.path().join("out");
+    let run = crate::support::kindred(&[
+        "run",
+        dir.path().join("rigged.toml").to_str().unwrap(),
+        "--out",
+        out.to_str().unwrap(),
+    ]);
+    assert_eq!(run.code, 4, "exit code; stderr: {}", run.stderr);
+    for needle in needles {
+        assert!(
+            run.stderr.contains(needle),
+            "{needle:?} not in: {}",
+            run.stderr
+        );
+    }
+    assert!(!out.exists(), "an output was written");
+}
+
+fn skin_of(m: &mut MeshFile) -> &mut Skin {
+    m.rig.skin.as_mut().expect("rigged")
+}
+
+#[test]
+fn founders_with_another_skeleton_are_refused_naming_the_founder_and_joint() {
+    refused(
+        2,
+        &|m| skin_of(m).joints[1].name = "elbow".into(),
+        &["f1.glb", "joint 1 is 'elbow'", "'knee'"],
+    );
+    refused(
+        1,
+        &|m| skin_of(m).joints[3].parent = Some(1),
+        &["m2.glb", "joint 'tip' has parent 'knee'", "parent 'foot'"],
+    );
+    refused(
+        3,
+        &|m| {
+            let s = skin_of(m);
+            s.joints.pop();
+            s.bind.pop();
+        },
+        &["f2.glb", "3 joints", "has 4"],
+    );
+    refused(
+        0,
+        &|m| m.rig.skin = None,
+        &[
+            "m2.glb does not carry the founders' rig",
+            "has a skin (armature) but",
+        ],
+    );
+}
+
+#[test]
+fn founders_with_other_blendshapes_are_refused_naming_the_target() {
+    refused(
+        1,
+        &|m| m.rig.targets[0].name = "grin".into(),
+        &["m2.glb", "morph target 0 is 'grin'", "'smile'"],
+    );
+    refused(
+        3,
+        &|m| {
+            m.rig.targets.pop();
+            // The clip's weights channel keys one weight per target.
+            m.rig.clips[0].channels[1].values = vec![0.0, 1.0];
+        },
+        &["f2.glb", "1 morph targets", "has 2"],
+    );
+    refused(
+        2,
+        &|m| m.rig.targets[1].delta.values[0].y = f32::NAN,
+        &["f1.glb", "morph target 'blink' has a non-finite delta"],
+    );
+}
+
+#[test]
+fn bad_skin_weights_and_bind_matrices_are_refused_naming_the_vertex_or_joint() {
+    refused(
+        0,
+        &|m| skin_of(m).influences.sets[0].weights[3] = [1.25, -0.25, 0.0, 0.0],
+        &["m1.glb", "vertex 3", "-0.25", "non-negative"],
+    );
+    refused(
+        0,
+        &|m| skin_of(m).influences.sets[0].weights[5] = [0.5, 0.2, 0.0, 0.0],
+        &[
+            "m1.glb",
+            "vertex 5",
+            "summing to 0.7",
+            "more than 4 influences",
+        ],
+    );
+    refused(
+        2,
+        &|m| skin_of(m).influences.sets[0].joints[6] = [0, 9, 0, 0],
+        &["f1.glb", "vertex 6", "names joint 9", "4 joints"],
+    );
+    // A bind pose 10^5 times the size leaves an inverse bind matrix of
+    // determinant 10^-15: singular.
+    refused(
+        1,
+        &|m| skin_of(m).bind[2] *= Mat4::from_scale(Vec3::splat(1e5)),
+        &["m2.glb", "joint 'foot'", "singular"],
+    );
+}
