@@ -21,11 +21,10 @@ pub fn run_lineage(lineage: &Lineage, options: &BuildOptions) -> Result<BuildRep
     let claim = Claim::take(&options.out, lineage, &mut |m| eprintln!("{m}"))?;
     let assets = load_assets(lineage).map_err(mesh_error)?;
     let model = model(lineage, &assets)?;
-    let report = build_claimed(lineage, &model, &claim, options)?;
-    Ok(BuildReport {
-        warnings: assets.warnings,
-        ..report
-    })
+    let mut report = build_claimed(lineage, &model, &claim, options)?;
+    let mut warnings = assets.warnings;
+    warnings.append(&mut report.warnings);
+    Ok(BuildReport { warnings, ..report })
 }
 
 /// The default output folder of a lineage: `out/<name>` beside its file.

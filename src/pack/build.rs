@@ -116,6 +116,18 @@ pub fn build_claimed(
         written,
         reused: 0,
         seconds: started.elapsed().as_secs_f64(),
-        warnings: Vec::new(),
+        warnings: rig_dropped(lineage, model),
     })
+}
+
+/// What a pack leaves out of a rigged lineage, said once.
+fn rig_dropped(lineage: &Lineage, model: &Model) -> Vec<crate::error::Problem> {
+    if model.rig().is_none() {
+        return Vec::new();
+    }
+    vec![crate::error::Problem::new(
+        crate::error::Location::file(&lineage.file),
+        "--pack",
+        "the founders carry a skeleton, blendshapes or clips, which crowd packs do not hold yet: the pack's individuals are their rest-pose surfaces; run without --pack for rigged GLBs (docs/rig.md)",
+    )]
 }
