@@ -16,6 +16,7 @@ import os
 import bpy
 
 from . import core
+from . import kindred_rig_bpy as kb
 from . import kindred_tree as kt
 
 PREVIEW = "Kindred Preview"
@@ -41,7 +42,10 @@ def remove_tree(scene=None):
     for c in list(bpy.data.collections):
         if c.name.startswith("Generation ") or c.name in ("Connectors", "Labels"):
             doomed.extend(c.all_objects)
-    for o in set(doomed):
+    for name in {o.name for o in doomed}:  # by name: a rig's mesh goes with its armature
+        o = bpy.data.objects.get(name)
+        if o is None:
+            continue
         children = [o2 for o2 in bpy.data.objects if o2.parent == o]
         for ch in children:
             bpy.data.objects.remove(ch)
@@ -85,6 +89,7 @@ def _swap_mesh(obj, path, iid, scratch):
         obj.data.name = iid
         if old.users == 0:
             bpy.data.meshes.remove(old)
+        kb.swap_rig(bpy, obj, new, iid)  # a rigged individual's skeleton and clips too
     for o in created:
         bpy.data.objects.remove(o)
     if new not in created and new.name in bpy.data.objects:
@@ -135,7 +140,7 @@ def live_update(out_dir):
                     scene.collection.children.link(coll)
                 obj, _ = kt.import_person(bpy, glb, iid, coll)
                 x, y = ind["layout"]
-                obj.location = (x * spacing, 0.0, -y * row_spacing)
+                kb.mover(obj).location = (x * spacing, 0.0, -y * row_spacing)
                 report["added"].append(iid)
             elif obj.get("kindred_mesh_sha1") != sha:
                 _swap_mesh(obj, glb, iid, scratch)
@@ -147,7 +152,7 @@ def live_update(out_dir):
             obj["kindred_glb"] = glb
         for iid, obj in have.items():
             if iid not in wanted:
-                bpy.data.objects.remove(obj)
+                kb.remove_person(bpy, obj)
                 report["removed"].append(iid)
     finally:
         bpy.data.collections.remove(scratch)
@@ -267,6 +272,7 @@ def import_preview(out_dir, ids, father, mother):
     scene = bpy.context.scene
     spacing = scene.get("kindred_spacing", 1.0)
     if f is not None and mo is not None:
+        f, mo = kb.mover(f), kb.mover(mo)  # a rigged individual is placed by its armature
         x0 = (f.location.x + mo.location.x) / 2
         z0 = min(f.location.z, mo.location.z) - scene.get("kindred_row_spacing", 2.0)
     else:
@@ -278,7 +284,7 @@ def import_preview(out_dir, ids, father, mother):
         obj, _ = kt.import_person(bpy, glb, iid, coll)
         kt.set_person_props(obj, ind)
         obj["kindred_preview"] = True
-        obj.location = (x0 + (k - (len(ids) - 1) / 2) * spacing, -0.5 * spacing, z0)
+        kb.mover(obj).location = (x0 + (k - (len(ids) - 1) / 2) * spacing, -0.5 * spacing, z0)
         made.append(obj)
     return made
 
@@ -309,7 +315,7 @@ def keep_preview():
     for o in objs:
         c.objects.unlink(o)
         kept.objects.link(o)
-        del o["kindred_preview"]
+        o.pop("kindred_preview", None)  # (a rigged child's armature has none)
         o["kindred_kept"] = True
     bpy.data.collections.remove(c)
     return [o.name for o in objs]

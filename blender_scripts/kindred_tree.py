@@ -26,11 +26,11 @@ import math
 import os
 import sys
 
-try:  # inside the kindred add-on package
-    from . import kindred_common as kc
+try:  # inside the kindred add-on package (rigged individuals: kindred_rig.py and kindred_rig_bpy.py)
+    from . import kindred_common as kc, kindred_rig as kr, kindred_rig_bpy as kb
 except ImportError:  # run as a script (or from `kindred tree`): kindred_common.py sits beside this file
     sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-    import kindred_common as kc
+    import kindred_common as kc, kindred_rig as kr, kindred_rig_bpy as kb  # noqa: E401
 
 PROG = "kindred_tree"
 FORMAT = "kindred.manifest"
@@ -83,6 +83,7 @@ def parse_args(args):
                    help="portrait focal length in mm on a 36 mm sensor (default: 85; 0: orthographic)")
     g.add_argument("--head-fraction", type=float, default=0.13, metavar="F",
                    help="the head is the top F of each mesh's height (default: 0.13)")
+    kr.add_arguments(p)  # --pose, --expression
     ns = p.parse_args(args)
     if ns.couple is not None and not ns.contact_sheet:
         p.error("--couple needs --contact-sheet")
@@ -544,11 +545,12 @@ def import_person(bpy, path, iid, coll):
     """Import one individual's GLB into `coll` as one object named exactly
     `iid` (the mesh, or an empty parenting all the GLB held): (obj, created)."""
     created = import_glb(bpy, path)
+    rigged = kb.tidy_rig(bpy, created, iid, path)  # a skinned mesh, parented to its armature <iid>_rig
     roots = [o for o in created if o.parent is None or o.parent not in created]
     for mat in {s.material for o in created for s in getattr(o, "material_slots", []) if s.material}:
         sync_viewport_colors(mat)
-    if len(roots) == 1 and roots[0].type == "MESH":
-        obj = roots[0]
+    if rigged is not None or len(roots) == 1 and roots[0].type == "MESH":
+        obj = roots[0] if rigged is None else rigged
     else:
         obj = bpy.data.objects.new(iid, None)
         obj.empty_display_type = "PLAIN_AXES"
@@ -702,7 +704,7 @@ class TreeBuilder:
                             connectors=self.m.get("connectors"))
         for iid, (obj, _) in self.people.items():
             x, z = geo["pos"][iid]
-            obj.location = (x, 0.0, z)
+            kb.mover(obj).location = (x, 0.0, z)  # a rigged individual's armature
         bpy.context.view_layer.update()
         line_mat = flat_material(bpy, "kindred connector", (0.08, 0.08, 0.1, 1.0))
         text_mat = flat_material(bpy, "kindred label", (0.05, 0.05, 0.05, 1.0))
@@ -903,12 +905,8 @@ def mesh_world_vertices(objs):
 
 
 def head_vertices(objs, fraction):
-    """World vertices of the top `fraction` of the meshes' height (Blender Z up)."""
-    v = mesh_world_vertices(objs)
-    if v is None:
-        return None
-    z0, z1 = v[:, 2].min(), v[:, 2].max()
-    return v[v[:, 2] >= z1 - fraction * (z1 - z0)]
+    """World vertices of the top `fraction` of the meshes' height (Z up; rigged: kindred_rig_bpy)."""
+    return kb.head_vertices(objs, fraction, mesh_world_vertices)
 
 
 def view_basis(angle_deg):
@@ -1413,10 +1411,12 @@ def render_portrait_sheets(bpy, ns, m, people, jobs):
 
 def main(argv=None):
     ns = parse_args(script_args(argv))
-    portrait_jobs = plan_portraits(ns, load_manifest(os.path.abspath(ns.manifest)))
+    m = load_manifest(os.path.abspath(ns.manifest))
+    portrait_jobs, pose = plan_portraits(ns, m), kr.plan(ns, m, os.path.abspath(ns.manifest))
     import bpy
 
-    built = build(bpy, ns)
+    built = build(bpy, ns)  # then --pose and --expression, the camera framing the posed tree:
+    kb.apply_pose(bpy, built[1], pose, lambda: frame_tree(bpy, bpy.context.scene, tuple(ns.resolution)))
     scene = bpy.context.scene
     if ns.blend:
         out = os.path.abspath(ns.blend)
@@ -1452,7 +1452,7 @@ def main(argv=None):
 def run():
     try:
         code = main()
-    except KindredError as e:
+    except (KindredError, kr.RigError) as e:
         sys.stdout.flush()
         sys.stderr.write("%s: error: %s\n" % (PROG, e))
         sys.stderr.flush()

@@ -6,9 +6,10 @@
 The zip holds one folder, kindred/, with blender_addon/ (bl_info in
 __init__.py for Blender 3.4+ legacy installs, blender_manifest.toml for 4.2+
 extensions) and the shared scripts from blender_scripts/ (kindred_common.py,
-export_founders.py, kindred_tree.py) as modules of the package, so the add-on
-runs the same code as the command-line scripts and `kindred tree`. Install it
-with Edit > Preferences > Add-ons > Install from Disk (either kind of Blender).
+export_founders.py, kindred_tree.py, kindred_rig.py, kindred_rig_bpy.py) as
+modules of the package, so the add-on runs the same code as the command-line
+scripts and `kindred tree`. Install it with Edit > Preferences > Add-ons >
+Install from Disk (either kind of Blender).
 Entries are written in sorted order with a fixed date: the same sources give
 the same bytes.
 """
@@ -20,7 +21,7 @@ import zipfile
 
 ROOT = os.path.normpath(os.path.join(os.path.dirname(os.path.abspath(__file__)), ".."))
 ADDON = os.path.join(ROOT, "blender_addon")
-SHARED = ["kindred_common.py", "export_founders.py", "kindred_tree.py"]
+SHARED = ["kindred_common.py", "export_founders.py", "kindred_tree.py", "kindred_rig.py", "kindred_rig_bpy.py"]
 PACKAGE = "kindred"
 
 

@@ -115,6 +115,14 @@ enum Command {
         /// Size of one head tile in pixels, 32 to 2048 (default: 256).
         #[arg(long, value_name = "PX", value_parser = clap::value_parser!(u32).range(32..=2048))]
         tile: Option<u32>,
+        /// Pose every rigged individual with this clip at this time (default: the
+        /// clip's middle) before the renders, e.g. `wave` or `wave@0.5`.
+        #[arg(long, value_name = "CLIP[@SECONDS]")]
+        pose: Option<String>,
+        /// Set these shape keys (face units) on every individual before the renders,
+        /// e.g. `jawOpen=0.6,eyeBlinkLeft=1`.
+        #[arg(long, value_name = "NAME=WEIGHT[,...]")]
+        expression: Option<String>,
         /// The Blender executable (default: $KINDRED_BLENDER, then `blender` on PATH).
         #[arg(long)]
         blender: Option<PathBuf>,
@@ -309,6 +317,8 @@ fn run_cli() -> ExitCode {
             contact_sheet,
             couple,
             tile,
+            pose,
+            expression,
             blender,
         } => commands::tree_with_portraits(
             &commands::TreeOptions {
@@ -323,6 +333,8 @@ fn run_cli() -> ExitCode {
                 contact_sheet,
                 couple,
                 tile,
+                pose,
+                expression,
             },
         )
         .map(|blend| {

@@ -1,9 +1,9 @@
 //! Calling Blender for the family-tree step.
 //!
-//! The tree script (`blender_scripts/kindred_tree.py`) and the helper module
-//! it imports (`kindred_common.py`) are built into the binary, so `kindred
-//! tree` works wherever kindred is installed: both are written to a temporary
-//! folder and the script is run with
+//! The tree script (`blender_scripts/kindred_tree.py`) and the helper modules
+//! it imports (`kindred_common.py`, `kindred_rig.py`, `kindred_rig_bpy.py`)
+//! are built into the binary, so `kindred tree` works wherever kindred is
+//! installed: all are written to a temporary folder and the script is run with
 //! `blender --background --factory-startup --python-exit-code 1 --python SCRIPT -- ARGS`.
 //!
 //! Blender runs with a clean Python environment ([`clean_python_env`]): a
@@ -23,6 +23,13 @@ pub const TREE_SCRIPT: &str = include_str!("../../blender_scripts/kindred_tree.p
 
 /// The bpy-free helper module the tree script imports, written beside it.
 pub const COMMON_SCRIPT: &str = include_str!("../../blender_scripts/kindred_common.py");
+
+/// The modules of rigged individuals the tree script imports (bpy-free, and
+/// the Blender side), written beside it under these names.
+pub const RIG_SCRIPTS: [(&str, &str); 2] = [
+    ("kindred_rig.py", include_str!("../../blender_scripts/kindred_rig.py")),
+    ("kindred_rig_bpy.py", include_str!("../../blender_scripts/kindred_rig_bpy.py")),
+];
 
 /// Environment variable naming the Blender executable.
 pub const BLENDER_ENV: &str = "KINDRED_BLENDER";
@@ -58,6 +65,12 @@ pub struct PortraitOptions {
     pub couple: Option<(String, String)>,
     /// Size of one head tile in pixels (default: the script's, 256).
     pub tile: Option<u32>,
+    /// `--pose CLIP[@SECONDS]`: every rigged individual posed with that clip
+    /// before the renders (checked by the script).
+    pub pose: Option<String>,
+    /// `--expression NAME=WEIGHT[,...]`: shape keys set on every individual
+    /// before the renders (checked by the script).
+    pub expression: Option<String>,
 }
 
 /// Finds Blender: the explicit path, `$KINDRED_BLENDER`, or `blender` on `PATH`.
@@ -113,6 +126,10 @@ pub fn tree_with_portraits(options: &TreeOptions, portraits: &PortraitOptions) -
     std::fs::write(&script, TREE_SCRIPT).map_err(|e| Error::io("write", &script, e))?;
     let common = script_dir.join("kindred_common.py");
     std::fs::write(&common, COMMON_SCRIPT).map_err(|e| Error::io("write", &common, e))?;
+    for (name, text) in RIG_SCRIPTS {
+        let path = script_dir.join(name);
+        std::fs::write(&path, text).map_err(|e| Error::io("write", &path, e))?;
+    }
     let mut command = Command::new(&blender);
     clean_python_env(&mut command, &blender);
     command
@@ -142,6 +159,12 @@ pub fn tree_with_portraits(options: &TreeOptions, portraits: &PortraitOptions) -
     }
     if let Some(tile) = portraits.tile {
         command.arg("--tile").arg(tile.to_string());
+    }
+    if let Some(pose) = &portraits.pose {
+        command.arg("--pose").arg(pose);
+    }
+    if let Some(expression) = &portraits.expression {
+        command.arg("--expression").arg(expression);
     }
     let modified = |p: &Path| std::fs::metadata(p).and_then(|m| m.modified()).ok();
     let before = modified(&blend);

@@ -4,6 +4,10 @@ happened to a JSON file for test_addon.py to check.
 Run in Blender or with the bpy module (BLENDER_USER_RESOURCES set to a fresh
 folder, so the install lands there):
     addon_driver.py [--] ZIP KINDRED WORK OUT.json
+    addon_driver.py [--] ZIP KINDRED WORK OUT.json --rig LINEAGE.toml
+
+With --rig (a rigged lineage, examples/case3.toml): install, Breed it, and
+drive the Pose panel on one child instead (rig_main below).
 
 From a clean Blender: install the zip (an extension in 4.2+, a legacy add-on
 before), enable it, build a founder scene (one UV sphere, four shape keys),
@@ -334,8 +338,141 @@ def main():
         json.dump(facts, f, indent=1)
 
 
+class StubLayout:
+    """A panel layout that records what a draw() asks for and checks that
+    each operator, property and list it names exists."""
+
+    def __init__(self, log):
+        self.log = log
+
+    def __getattr__(self, name):
+        def call(*a, **k):
+            if name == "operator":
+                group, op = a[0].split(".")
+                assert hasattr(getattr(bpy.ops, group), op), "no operator %s" % a[0]
+            elif name == "prop":
+                assert a[1] in a[0].bl_rna.properties, "no property %r on %r" % (a[1], a[0])
+            elif name == "template_list":
+                assert hasattr(bpy.types, a[0]), a[0]
+                assert a[3] in a[2].bl_rna.properties and a[5] in a[4].bl_rna.properties, a
+            self.log.append([name] + [x if isinstance(x, (str, int, float)) else type(x).__name__ for x in a]
+                            + ["%s=%s" % kv for kv in sorted(k.items()) if isinstance(kv[1], str)])
+            return self
+        return call
+
+
+def bones(arm):
+    """World positions of the posed bone heads of an armature."""
+    bpy.context.view_layer.update()
+    return {pb.name: list(arm.matrix_world @ pb.head) for pb in arm.pose.bones}
+
+
+def rig_main(zip_path, kindred, work, out_json, lineage):
+    """The Pose panel on a rigged tree bred by the add-on."""
+    key, mod = install(zip_path)
+    prefs = bpy.context.preferences.addons[key].preferences
+    prefs.kindred_binary = kindred
+    for o in list(bpy.data.objects):
+        bpy.data.objects.remove(o)
+    s = bpy.context.scene.kindred
+    s.lineage = lineage
+    s.out_dir = os.path.join(work, "out")
+    assert bpy.ops.kindred.breed() == {"FINISHED"}
+    status, error = mod.ops.pump()
+    tree = mod.scene.people()
+    manifest = json.load(open(os.path.join(s.out_dir, "manifest.json")))
+    step("rig_bred", status=status, error=error, ids=sorted(tree),
+         manifest_ids=sorted(i["id"] for i in manifest["individuals"]),
+         parents={iid: o.parent.name if o.parent else None for iid, o in tree.items()},
+         panels=sorted(n for n in dir(bpy.types) if n.startswith("KINDRED_PT_")),
+         operators=sorted(n for n in dir(bpy.ops.kindred) if not n.startswith("_")))
+    child = sorted(i["id"] for i in manifest["individuals"] if i["generation"] == 2)[0]
+    obj = tree[child]
+    arm = obj.parent
+    arm_name = arm.name
+    for o in bpy.context.view_layer.objects:
+        o.select_set(False)
+    obj.select_set(True)
+    bpy.context.view_layer.objects.active = obj
+    scene = bpy.context.scene
+    rig = mod.rig
+    poll = rig.KINDRED_PT_rig.poll(bpy.context)
+    clips = [i[0] for i in rig._clip_items(None, bpy.context)]
+    log = []
+    from types import SimpleNamespace
+    rig.KINDRED_PT_rig.draw(SimpleNamespace(layout=StubLayout(log)), bpy.context)
+    rest = bones(arm)
+
+    scene.kindred_rig.clip = "wave"
+    played = sorted(bpy.ops.kindred.clip_play())
+    assigned = arm.animation_data.action.name if arm.animation_data.action else None
+    frames = [scene.frame_start, scene.frame_end]
+    scene.frame_set(24)
+    playing_24 = bones(arm)
+    log_playing = []
+    rig.KINDRED_PT_rig.draw(SimpleNamespace(layout=StubLayout(log_playing)), bpy.context)
+    stopped = sorted(bpy.ops.kindred.clip_stop())
+    after_stop = arm.animation_data.action
+    scene.frame_set(1)
+    stopped_1 = bones(arm)  # the pose of frame 24 stays: nothing is assigned
+
+    bpy.ops.kindred.rest_pose()
+    at_rest = bones(arm)
+    scene.frame_set(12)
+    posed = sorted(bpy.ops.kindred.clip_pose(clip="wave"))
+    pose_assigned = arm.animation_data.action
+    scene.frame_set(40)
+    posed_12 = bones(arm)  # kept at frame 12's pose whatever the frame
+    try:
+        bpy.ops.kindred.clip_pose(clip="nope")
+        missing = "no error"
+    except RuntimeError as e:
+        missing = str(e)
+
+    keys = obj.data.shape_keys
+    keys.key_blocks["jawOpen"].value = 0.8
+    face = bpy.ops.kindred.clip_play(clip="smile")
+    face_assigned = keys.animation_data.action.name if keys.animation_data.action else None
+    scene.frame_set(18)
+    smile_18 = keys.key_blocks["mouthSmileLeft"].value
+    bpy.ops.kindred.clip_stop()
+    bpy.ops.kindred.neutral_face()
+    neutral = {k.name: k.value for k in keys.key_blocks if k != keys.reference_key and k.value != 0}
+
+    # Live: the individual's GLB replaced by another's (its skeleton, clips and mesh come in).
+    other = sorted(i["id"] for i in manifest["individuals"] if i["generation"] == 2)[-1]
+    scratch = bpy.data.collections.new("scratch")
+    scene.collection.children.link(scratch)
+    glb = os.path.join(s.out_dir, "individuals", other + ".glb")
+    swapped = mod.scene._swap_mesh(obj, glb, child, scratch)
+    bpy.data.collections.remove(scratch)
+    obj = bpy.data.objects[child]
+    bpy.context.view_layer.objects.active = obj  # (the re-import selected what it made)
+    swap = {"ok": swapped, "parent": obj.parent.name, "arm_data": obj.parent.data.name,
+            "heads": {b.name: list(b.head_local) for b in obj.parent.data.bones},
+            "clips": sorted(rig.kb.clips(obj)),
+            "actions": sorted(a.name for e in rig.kb.clips(obj).values() for _, a in e),
+            "objects": sorted(o.name for o in bpy.data.objects if o.name.startswith(child))}
+    swap_pose = sorted(bpy.ops.kindred.clip_pose(clip="wave"))
+
+    mod.scene.remove_tree()
+    step("rig", child=child, other=other, poll=poll, clips=clips, draw=log, draw_playing=log_playing,
+         armature=arm_name, played=played, assigned=assigned, frames=frames, rest=rest,
+         playing_24=playing_24, stopped=stopped, after_stop=after_stop is not None, stopped_1=stopped_1,
+         at_rest=at_rest, posed=posed, pose_assigned=pose_assigned is not None, posed_12=posed_12,
+         missing=missing, face=sorted(face), face_assigned=face_assigned, smile_18=smile_18, neutral=neutral,
+         swap=swap, swap_pose=swap_pose,
+         after_remove=sorted(o.name for o in bpy.data.objects))
+    with open(out_json, "w") as f:
+        json.dump(facts, f, indent=1)
+
+
 try:
-    main()
+    args = kc.script_args(script=__file__)
+    if "--rig" in args:
+        rig_main(*[os.path.abspath(a) for a in args[:4]], os.path.abspath(args[args.index("--rig") + 1]))
+    else:
+        main()
 except Exception:
     import traceback
     traceback.print_exc()

@@ -6,7 +6,8 @@ Debian's 3.4), export founders from a scene, create the lineage, breed, see
 the tree, move an individual and add an object, follow `kindred watch` with
 Live, edit a founder, and check that only the individuals descending from it
 were re-imported and the artist's edits stayed; then inspect, highlight a
-zone and preview children.
+zone and preview children. A second run (addon_driver.py --rig) breeds the
+rigged examples/case3.toml and drives the Pose panel on one child.
 """
 import importlib.util
 import json
@@ -14,9 +15,10 @@ import shutil
 import subprocess
 import sys
 
+import numpy as np
 import pytest
 
-from conftest import HERE, REPO, VENV_PY, read_png
+from conftest import HERE, REPO, VENV_PY, kc, read_glb, read_png
 
 ADDON_FILES = HERE / "addon"
 EXT_TOOL = "lib/python3.11/site-packages/bpy/5.0/scripts/addons_core/bl_pkg/cli/blender_ext.py"
@@ -48,10 +50,10 @@ def test_zip_is_reproducible_and_holds_the_shared_scripts(addon_zip, tmp_path):
                    capture_output=True)
     assert again.read_bytes() == addon_zip.read_bytes(), "two builds of the same sources differ"
     names = zipfile.ZipFile(addon_zip).namelist()
-    for n in ("__init__.py", "blender_manifest.toml", "ops.py", "core.py", "scene.py",
-              "kindred_common.py", "export_founders.py", "kindred_tree.py"):
+    shared = ("kindred_common.py", "export_founders.py", "kindred_tree.py", "kindred_rig.py", "kindred_rig_bpy.py")
+    for n in ("__init__.py", "blender_manifest.toml", "ops.py", "core.py", "scene.py", "rig.py") + shared:
         assert "kindred/" + n in names, names
-    for n in ("kindred_common.py", "export_founders.py", "kindred_tree.py"):
+    for n in shared:
         assert zipfile.ZipFile(addon_zip).read("kindred/" + n) == (REPO / "blender_scripts" / n).read_bytes()
 
 
@@ -87,7 +89,7 @@ def test_addon_installs_with_its_tab(addon_run, blender):
                "inspect", "highlight_zone", "preview_children", "preview_keep", "preview_discard"):
         assert op in inst["operators"], inst["operators"]
     assert inst["panels"] == ["KINDRED_PT_founders", "KINDRED_PT_inspect", "KINDRED_PT_lineage",
-                              "KINDRED_PT_live", "KINDRED_PT_preview"]
+                              "KINDRED_PT_live", "KINDRED_PT_preview", "KINDRED_PT_rig"]
 
 
 def test_missing_binary_is_a_clear_message(addon_run):
@@ -203,6 +205,93 @@ def test_preview_children(addon_run):
     assert len(p["second"]) == 3 and not set(p["second"]) & set(p["ids"]), "fresh ids for a new preview"
     assert not p["after_discard"]
     assert p["lineage_unchanged"], "the preview wrote into the artist's lineage"
+
+
+# --------------------------------------------------------------------------
+# The Pose panel on a rigged tree (examples/case3.toml bred by the add-on)
+
+
+@pytest.fixture(scope="session")
+def addon_rig_run(blender, kindred_bin, addon_zip, tmp_path_factory):
+    work = tmp_path_factory.mktemp("addon-rig-" + blender.kind)
+    out = work / "facts.json"
+    p = blender.run(HERE / "addon_driver.py", addon_zip, kindred_bin, work, out, "--rig",
+                    REPO / "examples" / "case3.toml", timeout=900,
+                    env={"BLENDER_USER_RESOURCES": str(work / "user")})
+    assert p.returncode == 0 and out.is_file(), "driver failed (exit %d)\n%s\n%s" % (
+        p.returncode, p.stdout[-5000:], p.stderr[-3000:])
+    facts = json.loads(out.read_text())
+    return facts["rig_bred"], facts["rig"], work
+
+
+def test_breed_imports_a_rigged_tree(addon_rig_run):
+    bred, _, _ = addon_rig_run
+    assert bred["error"] == "" and bred["ids"] == bred["manifest_ids"] and len(bred["ids"]) == 15, bred["status"]
+    assert bred["parents"] == {iid: iid + "_rig" for iid in bred["ids"]}
+    assert "KINDRED_PT_rig" in bred["panels"]
+    for op in ("clip_play", "clip_stop", "clip_pose", "rest_pose", "neutral_face"):
+        assert op in bred["operators"], bred["operators"]
+
+
+def test_pose_panel_draws_the_clips_and_shape_keys(addon_rig_run):
+    _, r, _ = addon_rig_run
+    assert r["poll"] and r["clips"] == ["smile", "walk", "wave"]
+    ops = [c[1] for c in r["draw"] if c[0] == "operator"]
+    assert ops == ["kindred.clip_play", "kindred.clip_stop", "kindred.clip_pose", "kindred.rest_pose",
+                   "kindred.neutral_face"], ops
+    assert ["prop", "KindredRigSettings", "clip"] in r["draw"]
+    # Blender's shape-key list (a value slider per key) where the UI has it, else one slider per key
+    lists = [c for c in r["draw"] if c[0] == "template_list"]
+    sliders = [c for c in r["draw"] if c[0] == "prop" and c[1] == "ShapeKey"]
+    assert lists == [["template_list", "MESH_UL_shape_keys", "kindred_keys", "Key", "key_blocks", "Object",
+                      "active_shape_key_index"]] or len(sliders) == 52, r["draw"]
+    assert any("Shape keys (52)" in str(c) for c in r["draw"])
+    assert any("Assigned: wave (frames 0-48)" in str(c) for c in r["draw_playing"])
+
+
+def test_play_stop_pose_and_rest(addon_rig_run):
+    """Play assigns <id>_wave and sets the frame range; the arm is raised at
+    frame 24; Stop takes it off (the pose stays); Rest brings the bones
+    back; Pose keeps frame 12's pose whatever the frame after."""
+    _, r, _ = addon_rig_run
+    child = r["child"]
+    assert r["played"] == ["FINISHED"] and r["assigned"] == child + "_wave" and r["frames"] == [0, 48]
+    rest, up = np.array(r["rest"]["hand_r"]), np.array(r["playing_24"]["hand_r"])
+    assert up[2] - rest[2] > 0.3, "the right hand is not raised at frame 24 (%s -> %s)" % (rest, up)
+    assert np.abs(np.array(r["playing_24"]["hand_l"]) - r["rest"]["hand_l"]).max() < 1e-5
+    assert r["stopped"] == ["FINISHED"] and not r["after_stop"]
+    assert r["stopped_1"]["hand_r"] == pytest.approx(r["playing_24"]["hand_r"], abs=1e-6)
+    for b in r["rest"]:
+        assert r["at_rest"][b] == pytest.approx(r["rest"][b], abs=1e-5), b  # float32 at ~5 m
+    assert r["posed"] == ["FINISHED"] and not r["pose_assigned"]
+    posed = np.array(r["posed_12"]["hand_r"])
+    assert np.abs(posed - rest).max() > 0.1 and np.abs(posed - up).max() > 0.01, "frame 12's pose not kept"
+    assert "no clip 'nope'" in r["missing"], r["missing"]
+
+
+def test_face_clip_and_neutral_face(addon_rig_run):
+    _, r, _ = addon_rig_run
+    assert r["face"] == ["FINISHED"] and r["face_assigned"] == r["child"] + "_smile"
+    assert r["smile_18"] > 0.5, "smile's mouthSmileLeft at its middle frame"
+    assert r["neutral"] == {}, "Neutral face left keys set: %s" % r["neutral"]
+
+
+def test_live_swaps_the_skeleton_and_clips(addon_rig_run):
+    """A Live re-import of a rigged individual brings its new skeleton:
+    the child's objects given another child's GLB have that GLB's bind
+    joints as bone heads, the clips named by the child, nothing left over."""
+    _, r, work = addon_rig_run
+    child, other, sw = r["child"], r["other"], r["swap"]
+    assert sw["ok"] and sw["parent"] == child + "_rig" and sw["arm_data"] == child + "_rig"
+    assert sw["objects"] == [child, child + "_rig"]
+    assert sw["clips"] == ["smile", "walk", "wave"]
+    assert sw["actions"] == [child + "_smile", child + "_walk", child + "_wave"]
+    doc, binchunk = read_glb(work / "out" / "individuals" / (other + ".glb"))
+    import kindred_rig as kr
+    for name, p in kr.bind_joints(doc, binchunk).items():
+        assert sw["heads"][name] == pytest.approx(list(kc.to_blender(np.array([p]))[0]), abs=1e-4), name
+    assert r["swap_pose"] == ["FINISHED"]
+    assert r["after_remove"] == ["Sun", "Tree Camera"], "remove_tree left %s" % r["after_remove"]
 
 
 # --------------------------------------------------------------------------
