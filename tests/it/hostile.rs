@@ -330,7 +330,8 @@ fn check_warns_about_a_node_transform_and_refuses_broken_rigs() {
     assert_eq!(r.code, 0, "{}", r.stderr);
     assert!(r.stderr.contains("warning: "), "{}", r.stderr);
     // Rigs kindred cannot carry are refused, naming the file and the part.
-    let broken: [(&dyn Fn(&mut serde_json::Value), &str); 3] = [
+    type Edit<'a> = &'a dyn Fn(&mut serde_json::Value);
+    let broken: [(Edit, &str); 3] = [
         (
             &|j| {
                 j["animations"] = serde_json::json!([{

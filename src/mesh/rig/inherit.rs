@@ -68,22 +68,24 @@ struct SkinModel {
 }
 
 #[derive(Clone, Debug)]
-struct TargetZone {
-    /// Index of the zone (in the model's local zones).
-    zone: usize,
-    /// `(position in the target's support, zone weight)`.
-    entries: Vec<(u32, f32)>,
-    /// Per variant, per entry: `F_f⁻¹ δ_f`.
-    local: Vec<Vec<Vec3>>,
-}
-
-#[derive(Clone, Debug)]
 struct TargetModel {
     /// The vertices some founder's target moves, increasing.
     support: Vec<u32>,
+    /// The support entries some zone covers: `(entry, place in the union of
+    /// all targets' supports)`; the others always take the body's delta.
+    zoned: Vec<(u32, u32)>,
     /// Per variant: its delta on the support.
     values: Vec<Vec<Vec3>>,
-    zones: Vec<TargetZone>,
+}
+
+/// Where the targets meet the zones: the union `U` of every target's
+/// support, and per local zone its `(place in U, weight)`.
+#[derive(Clone, Debug, Default)]
+struct Blendshapes {
+    union: Vec<u32>,
+    zones: Vec<Vec<(u32, f32)>>,
+    /// Per zone, per variant: the inverse of the linear part of its frame.
+    inverse: Vec<Vec<Mat3>>,
 }
 
 /// Everything needed to give any individual of a lineage its rig.
@@ -96,6 +98,7 @@ pub struct RigModel {
     clips: Vec<(Clip, usize)>,
     /// Per local zone, per variant: the linear part of its frame.
     frames: Vec<Vec<Mat3>>,
+    blendshapes: Blendshapes,
 }
 
 /// One individual's rig, as written: reused from child to child.
@@ -109,6 +112,9 @@ pub struct RigPose {
     pub targets: Vec<Vec<Vec3>>,
     /// The clips retargeted to the individual's rest pose.
     pub clips: Vec<Clip>,
+    /// Per vertex of the targets' union: each variant's coefficient in the
+    /// child's deltas there (reused from child to child).
+    coefficients: Vec<Vec<(usize, Mat3)>>,
 }
 
 /// `Σ x q` over a mix, each quaternion turned into the first one's
@@ -181,9 +187,10 @@ impl RigModel {
             }
         });
         let target_names: Vec<String> = first.targets.iter().map(|t| t.name.clone()).collect();
-        let targets = (0..target_names.len())
-            .map(|t| target_model(rigs, variant_mesh, zones, t))
+        let mut targets: Vec<TargetModel> = (0..target_names.len())
+            .map(|t| target_model(rigs, variant_mesh, t))
             .collect();
+        let blendshapes = blendshapes(&mut targets, zones);
         let mut clips: Vec<(Clip, usize)> = Vec::new();
         for (variant, &m) in variant_mesh.iter().enumerate() {
             for clip in &rigs[m].clips {
@@ -198,6 +205,7 @@ impl RigModel {
             targets,
             clips,
             frames: zones.iter().map(|z| z.linear.clone()).collect(),
+            blendshapes,
         })
     }
 
@@ -262,15 +270,14 @@ impl RigModel {
             for v in t.values.iter().flatten() {
                 bits(*v).hash(h);
             }
-            for z in &t.zones {
-                z.zone.hash(h);
-                for (k, w) in &z.entries {
-                    (k, w.to_bits()).hash(h);
-                }
-                for v in z.local.iter().flatten() {
-                    bits(*v).hash(h);
-                }
+        }
+        for z in &self.blendshapes.zones {
+            for (u, w) in z {
+                (u, w.to_bits()).hash(h);
             }
+        }
+        for m in self.frames.iter().flatten() {
+            m.to_cols_array().map(f32::to_bits).hash(h);
         }
         for (clip, source) in &self.clips {
             (&clip.name, source).hash(h);
@@ -344,32 +351,98 @@ impl RigModel {
                 .fold(body[0], |best, &m| if m.1 > best.1 { m } else { best });
             out.influences = s.variant_influences[heaviest.0];
         }
+        let touched = self.coefficients(body, zone_mixes, &mut out.coefficients);
         out.targets.resize(self.targets.len(), Vec::new());
         for (t, target) in self.targets.iter().enumerate() {
             let values = &mut out.targets[t];
+            // The body's delta everywhere (one founder's: a copy), then the
+            // vertices of the zones that differ from the body.
             values.clear();
-            values.resize(target.support.len(), Vec3::ZERO);
-            for &(b, x) in body {
-                for (o, d) in values.iter_mut().zip(&target.values[b]) {
-                    *o += *d * x;
+            match body {
+                [(b, x)] if *x == 1.0 => values.extend_from_slice(&target.values[*b]),
+                _ => {
+                    values.resize(target.support.len(), Vec3::ZERO);
+                    for &(b, x) in body {
+                        for (o, d) in values.iter_mut().zip(&target.values[b]) {
+                            *o += *d * x;
+                        }
+                    }
                 }
             }
-            for tz in &target.zones {
-                let alleles = &zone_mixes[tz.zone];
-                if alleles.as_slice() == body {
+            if !touched {
+                continue;
+            }
+            for &(k, u) in &target.zoned {
+                let slots = &out.coefficients[u as usize];
+                if slots.is_empty() {
                     continue;
                 }
-                let frames = &self.frames[tz.zone];
-                let linear: Mat3 = body.iter().fold(Mat3::ZERO, |l, &(b, x)| l + frames[b] * x);
-                for (i, &(k, w)) in tz.entries.iter().enumerate() {
-                    let k = k as usize;
-                    let feature: Vec3 = alleles.iter().map(|&(a, y)| tz.local[a][i] * y).sum();
-                    let own: Vec3 = body.iter().map(|&(b, x)| target.values[b][k] * x).sum();
-                    values[k] += (linear * feature - own) * w;
-                }
+                let k = k as usize;
+                values[k] = slots
+                    .iter()
+                    .fold(Vec3::ZERO, |d, (f, c)| d + *c * target.values[*f][k]);
             }
         }
         self.retarget(out);
+    }
+
+    /// Per vertex of the targets' union, each variant's coefficient in a
+    /// child's deltas: `δ(v) = Σ_f C_f(v) δ_f(v)`, the same for every target.
+    /// Outside the zones whose alleles differ from the body's, `C_b = x_b I`
+    /// for the body variants (left empty here: the body's delta is taken
+    /// whole); in such a zone of weight `w` the body's part gives way to the
+    /// alleles' features placed in the body's frame: `C_b −= w x_b I` and
+    /// `C_a += w y_a F̄ F_a⁻¹`, `F̄ = Σ_b x_b F_b`. Returns whether any zone
+    /// differs.
+    fn coefficients(
+        &self,
+        body: &Mix,
+        zone_mixes: &[Vec<(usize, f32)>],
+        out: &mut Vec<Vec<(usize, Mat3)>>,
+    ) -> bool {
+        let shapes = &self.blendshapes;
+        out.resize(shapes.union.len(), Vec::new());
+        for c in out.iter_mut() {
+            c.clear();
+        }
+        fn add(c: &mut Vec<(usize, Mat3)>, f: usize, m: Mat3) {
+            match c.iter_mut().find(|(g, _)| *g == f) {
+                Some(slot) => slot.1 += m,
+                None => c.push((f, m)),
+            }
+        }
+        let mut touched = false;
+        for (z, entries) in shapes.zones.iter().enumerate() {
+            let alleles = &zone_mixes[z];
+            if entries.is_empty() || alleles.as_slice() == body {
+                continue;
+            }
+            touched = true;
+            let linear: Mat3 = body
+                .iter()
+                .fold(Mat3::ZERO, |l, &(b, x)| l + self.frames[z][b] * x);
+            let placed: Vec<(usize, Mat3)> = alleles
+                .iter()
+                .map(|&(a, y)| (a, linear * shapes.inverse[z][a] * y))
+                .collect();
+            for &(u, w) in entries {
+                let c = &mut out[u as usize];
+                if c.is_empty() {
+                    // A vertex a differing zone reaches: its body part first.
+                    c.extend(
+                        body.iter()
+                            .map(|&(b, x)| (b, Mat3::from_diagonal(Vec3::splat(x)))),
+                    );
+                }
+                for &(b, x) in body {
+                    add(c, b, Mat3::from_diagonal(Vec3::splat(-w * x)));
+                }
+                for &(a, m) in &placed {
+                    add(c, a, m * w);
+                }
+            }
+        }
+        touched
     }
 
     /// The clips, retargeted from their source founders' rest pose to the
@@ -459,14 +532,9 @@ fn parents_first(joints: &[Joint]) -> Vec<u16> {
     order
 }
 
-/// Target `t` over the variants: its support, each variant's delta on it,
-/// and per zone each variant's delta in its own frame.
-fn target_model(
-    rigs: &[&Rig],
-    variant_mesh: &[usize],
-    zones: &[ZoneFrames<'_>],
-    t: usize,
-) -> TargetModel {
+/// Target `t` over the variants: its support and each variant's delta on it
+/// (its places in the union are set by [`blendshapes`]).
+fn target_model(rigs: &[&Rig], variant_mesh: &[usize], t: usize) -> TargetModel {
     let mut support: Vec<u32> = rigs
         .iter()
         .filter_map(|r| r.targets.get(t))
@@ -486,40 +554,60 @@ fn target_model(
         }
         values
     };
-    let values: Vec<Vec<Vec3>> = variant_mesh.iter().map(|&m| dense(m)).collect();
-    let zones = zones
-        .iter()
-        .enumerate()
-        .filter_map(|(z, frames)| {
-            let entries: Vec<(u32, f32)> = frames
-                .weights
-                .iter()
-                .filter_map(|&(v, w)| Some((support.binary_search(&v).ok()? as u32, w)))
-                .collect();
-            if entries.is_empty() {
-                return None;
-            }
-            let local = values
-                .iter()
-                .enumerate()
-                .map(|(f, vals)| {
-                    let inverse = frames.linear[f].inverse();
-                    entries
-                        .iter()
-                        .map(|&(k, _)| inverse * vals[k as usize])
-                        .collect()
-                })
-                .collect();
-            Some(TargetZone {
-                zone: z,
-                entries,
-                local,
-            })
-        })
-        .collect();
+    let values = variant_mesh.iter().map(|&m| dense(m)).collect();
     TargetModel {
+        zoned: Vec::new(),
         support,
         values,
-        zones,
+    }
+}
+
+/// The union of the targets' supports, each target's places in it, and
+/// where the zones meet it.
+fn blendshapes(targets: &mut [TargetModel], zones: &[ZoneFrames<'_>]) -> Blendshapes {
+    let mut union: Vec<u32> = targets
+        .iter()
+        .flat_map(|t| t.support.iter().copied())
+        .collect();
+    union.sort_unstable();
+    union.dedup();
+    let place = |v: u32| union.binary_search(&v).ok().map(|u| u as u32);
+    let mut zoned = vec![false; union.len()];
+    for z in zones {
+        for &(v, _) in z.weights {
+            if let Some(u) = place(v) {
+                zoned[u as usize] = true;
+            }
+        }
+    }
+    for t in targets.iter_mut() {
+        t.zoned = t
+            .support
+            .iter()
+            .enumerate()
+            .filter_map(|(k, &v)| {
+                place(v)
+                    .filter(|&u| zoned[u as usize])
+                    .map(|u| (k as u32, u))
+            })
+            .collect();
+    }
+    let zone_entries = zones
+        .iter()
+        .map(|z| {
+            z.weights
+                .iter()
+                .filter_map(|&(v, w)| Some((place(v)?, w)))
+                .collect()
+        })
+        .collect();
+    let inverse = zones
+        .iter()
+        .map(|z| z.linear.iter().map(|l| l.inverse()).collect())
+        .collect();
+    Blendshapes {
+        zones: zone_entries,
+        inverse,
+        union,
     }
 }
