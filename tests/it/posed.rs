@@ -258,3 +258,40 @@ fn case3_childrens_joints_sit_where_their_vertices_are_as_the_founders_do() {
     );
     eprintln!("founders' joint-to-centroid ranges: {}", report.join(", "));
 }
+
+#[test]
+fn every_glb_of_case3_passes_the_validator_without_warnings_and_carries_the_rig() {
+    let dir = tempfile::tempdir().expect("tempdir");
+    let out = dir.path().join("case3");
+    let r = crate::support::kindred(&[
+        "run",
+        "-q",
+        "examples/case3.toml",
+        "--out",
+        out.to_str().unwrap(),
+    ]);
+    assert_eq!(r.code, 0, "{}", r.stderr);
+    let mut files: Vec<_> = std::fs::read_dir(out.join("individuals"))
+        .expect("individuals")
+        .flatten()
+        .map(|e| e.path())
+        .collect();
+    files.sort();
+    assert_eq!(files.len(), 15);
+    for report in crate::mesh::rig::validate(&files) {
+        assert_eq!(report["errors"], 0, "{report}");
+        assert_eq!(report["warnings"], 0, "{report}");
+    }
+    for f in &files {
+        let mesh = kindred::mesh::glb::read_file(f).unwrap_or_else(|e| panic!("{}", e.message()));
+        assert_eq!(
+            mesh.rig.skin.as_ref().map(|s| s.joints.len()),
+            Some(53),
+            "{}",
+            f.display()
+        );
+        assert_eq!(mesh.rig.targets.len(), 52, "{}", f.display());
+        let clips: Vec<&str> = mesh.rig.clips.iter().map(|c| c.name.as_str()).collect();
+        assert_eq!(clips, ["smile", "walk", "wave"], "{}", f.display());
+    }
+}

@@ -39,24 +39,21 @@ fn assert_identical(full: &Path, merged: &Path) {
 }
 
 fn sharded(extra: &[&str], n: usize) {
+    sharded_lineage("examples/case1.toml", extra, n);
+}
+
+/// Runs `lineage` whole and in `n` shards, merges them and compares.
+fn sharded_lineage(lineage: &str, extra: &[&str], n: usize) {
     let dir = tempfile::tempdir().expect("tempdir");
     let full = dir.path().join("full");
-    let mut args = vec!["run", "examples/case1.toml", "-q", "--out", path(&full)];
+    let mut args = vec!["run", lineage, "-q", "--out", path(&full)];
     args.extend_from_slice(extra);
     run(&args);
     let mut shards = Vec::new();
     for k in 0..n {
         let out = dir.path().join(format!("shard{k}"));
         let spec = format!("{k}/{n}");
-        let mut args = vec![
-            "run",
-            "examples/case1.toml",
-            "-q",
-            "--shard",
-            &spec,
-            "--out",
-            path(&out),
-        ];
+        let mut args = vec!["run", lineage, "-q", "--shard", &spec, "--out", path(&out)];
         args.extend_from_slice(extra);
         run(&args);
         shards.push(out);
@@ -88,6 +85,11 @@ fn sharded(extra: &[&str], n: usize) {
 #[test]
 fn merging_four_shards_of_glbs_equals_the_unsharded_run() {
     sharded(&[], 4);
+}
+
+#[test]
+fn merging_three_shards_of_the_rigged_case3_equals_the_unsharded_run() {
+    sharded_lineage("examples/case3.toml", &[], 3);
 }
 
 #[test]

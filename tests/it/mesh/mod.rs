@@ -18,7 +18,7 @@ use kindred::mesh::model::{Model, ModelInputs};
 use crate::support::{assert_binomial, lineage, lineage_str, one_primitive, person, read};
 mod chin;
 mod normals;
-mod rig;
+pub(crate) mod rig;
 mod synthetic;
 
 // ------------------------------------------------------------------ helpers

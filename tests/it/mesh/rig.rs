@@ -343,7 +343,7 @@ pub fn rigged_drop(edit: &dyn Fn(usize, &mut MeshFile)) -> tempfile::TempDir {
 }
 
 /// The validator's report of each file, one JSON object per file.
-pub fn validate(files: &[std::path::PathBuf]) -> Vec<serde_json::Value> {
+pub(crate) fn validate(files: &[std::path::PathBuf]) -> Vec<serde_json::Value> {
     let output = std::process::Command::new("node")
         .current_dir(root())
         .arg("tests/validator/validate.mjs")
