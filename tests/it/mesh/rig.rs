@@ -146,18 +146,13 @@ pub fn rigged_glb(m: &MeshFile, name: &str) -> Vec<u8> {
         .clone()
         .unwrap_or_else(|| vec![Vec3::Z; m.positions.len()]);
     let rig = &m.rig;
+    let names: Vec<String> = rig.targets.iter().map(|t| t.name.clone()).collect();
     let content = RigContent {
         skin: rig.skin.as_ref().map(|s| SkinContent {
             joints: &s.joints,
             bind: &s.bind,
             influences: &s.influences,
         }),
-        target_names: &[],
-        targets: Vec::new(),
-        clips: &rig.clips,
-    };
-    let names: Vec<String> = rig.targets.iter().map(|t| t.name.clone()).collect();
-    let content = RigContent {
         target_names: &names,
         targets: rig
             .targets
@@ -169,7 +164,7 @@ pub fn rigged_glb(m: &MeshFile, name: &str) -> Vec<u8> {
                 )
             })
             .collect(),
-        ..content
+        clips: &rig.clips,
     };
     let extras = serde_json::json!({});
     let mut out = Vec::new();
@@ -342,6 +337,19 @@ pub fn rigged_drop(edit: &dyn Fn(usize, &mut MeshFile)) -> tempfile::TempDir {
     dir
 }
 
+/// `kindred run` of a rigged drop folder into its `out` folder.
+fn run_drop(dir: &tempfile::TempDir) -> (crate::support::Run, std::path::PathBuf) {
+    let out = dir.path().join("out");
+    let lineage = dir.path().join("rigged.toml");
+    let run = crate::support::kindred(&[
+        "run",
+        lineage.to_str().unwrap(),
+        "--out",
+        out.to_str().unwrap(),
+    ]);
+    (run, out)
+}
+
 /// The validator's report of each file, one JSON object per file.
 pub(crate) fn validate(files: &[std::path::PathBuf]) -> Vec<serde_json::Value> {
     let output = std::process::Command::new("node")
@@ -362,13 +370,7 @@ pub(crate) fn validate(files: &[std::path::PathBuf]) -> Vec<serde_json::Value> {
 #[test]
 fn every_rigged_individual_passes_the_validator_without_warnings() {
     let dir = rigged_drop(&|_, _| {});
-    let out = dir.path().join("out");
-    let run = crate::support::kindred(&[
-        "run",
-        dir.path().join("rigged.toml").to_str().unwrap(),
-        "--out",
-        out.to_str().unwrap(),
-    ]);
+    let (run, out) = run_drop(&dir);
     assert_eq!(run.code, 0, "run failed: {}", run.stderr);
     assert!(!run.stderr.contains("drops"), "warnings: {}", run.stderr);
     let files: Vec<_> = std::fs::read_dir(out.join("individuals"))
@@ -402,13 +404,7 @@ fn refused(k: usize, edit: &dyn Fn(&mut MeshFile), needles: &[&str]) {
             edit(m)
         }
     });
-    let out = dir.path().join("out");
-    let run = crate::support::kindred(&[
-        "run",
-        dir.path().join("rigged.toml").to_str().unwrap(),
-        "--out",
-        out.to_str().unwrap(),
-    ]);
+    let (run, out) = run_drop(&dir);
     assert_eq!(run.code, 4, "exit code; stderr: {}", run.stderr);
     for needle in needles {
         assert!(
