@@ -27,8 +27,14 @@ pub const COMMON_SCRIPT: &str = include_str!("../../blender_scripts/kindred_comm
 /// The modules of rigged individuals the tree script imports (bpy-free, and
 /// the Blender side), written beside it under these names.
 pub const RIG_SCRIPTS: [(&str, &str); 2] = [
-    ("kindred_rig.py", include_str!("../../blender_scripts/kindred_rig.py")),
-    ("kindred_rig_bpy.py", include_str!("../../blender_scripts/kindred_rig_bpy.py")),
+    (
+        "kindred_rig.py",
+        include_str!("../../blender_scripts/kindred_rig.py"),
+    ),
+    (
+        "kindred_rig_bpy.py",
+        include_str!("../../blender_scripts/kindred_rig_bpy.py"),
+    ),
 ];
 
 /// Environment variable naming the Blender executable.
