@@ -73,6 +73,9 @@ pub fn check(path: &Path, load: &config::LoadOptions, out: &mut dyn Write) -> Re
             100.0 * model.uncovered,
             if model.uncovered > 0.001 { " (add a `rest = true` region to inherit it)" } else { "" },
         ));
+        if let Some(rig) = model.rig() {
+            text.push_str(&format!("rig: {}\n", rig.summary()));
+        }
         for w in &model.warnings {
             text.push_str(&format!("warning: {w}\n"));
         }

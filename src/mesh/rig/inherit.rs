@@ -209,6 +209,37 @@ impl RigModel {
         })
     }
 
+    /// One line for `kindred check`: what every individual will carry.
+    pub fn summary(&self) -> String {
+        let skeleton = match &self.skin {
+            Some(s) => {
+                let driving = s
+                    .placement
+                    .iter()
+                    .filter(|p| matches!(p, Placement::Regressed(_)))
+                    .count();
+                format!(
+                    "{} joints ({driving} fitted to each body by the vertices they drive, {} placed by their parent), {} set{} of skin weights",
+                    s.joints.len(),
+                    s.joints.len() - driving,
+                    s.influences.len(),
+                    if s.influences.len() == 1 { "" } else { "s" }
+                )
+            }
+            None => "no skeleton".to_string(),
+        };
+        let clips: Vec<&str> = self.clips.iter().map(|(c, _)| c.name.as_str()).collect();
+        format!(
+            "{skeleton}; {} morph targets; clips: {}",
+            self.target_names.len(),
+            if clips.is_empty() {
+                "none".to_string()
+            } else {
+                clips.join(", ")
+            }
+        )
+    }
+
     /// The skeleton, if the founders have a skin.
     pub fn joints(&self) -> Option<&[Joint]> {
         self.skin.as_ref().map(|s| s.joints.as_slice())
