@@ -25,7 +25,7 @@
 //!   s_child`), so a walk does not pull a child's bones to another body's
 //!   lengths.
 
-use glam::{Mat3, Mat4, Quat, Vec3};
+use glam::{Mat3, Mat3A, Mat4, Quat, Vec3, Vec3A};
 
 use super::fit::{self, Regressor};
 use super::{Animated, Clip, Influences, Interpolation, Joint, Rig, Transform, local_transforms};
@@ -114,7 +114,7 @@ pub struct RigPose {
     pub clips: Vec<Clip>,
     /// Per vertex of the targets' union: each variant's coefficient in the
     /// child's deltas there (reused from child to child).
-    coefficients: Vec<Vec<(usize, Mat3)>>,
+    coefficients: Vec<Vec<(usize, Mat3A)>>,
 }
 
 /// `Σ x q` over a mix, each quaternion turned into the first one's
@@ -411,7 +411,10 @@ impl RigModel {
                 let k = k as usize;
                 values[k] = slots
                     .iter()
-                    .fold(Vec3::ZERO, |d, (f, c)| d + *c * target.values[*f][k]);
+                    .fold(Vec3A::ZERO, |d, (f, c)| {
+                        d + *c * Vec3A::from(target.values[*f][k])
+                    })
+                    .into();
             }
         }
         self.retarget(out);
@@ -429,14 +432,14 @@ impl RigModel {
         &self,
         body: &Mix,
         zone_mixes: &[Vec<(usize, f32)>],
-        out: &mut Vec<Vec<(usize, Mat3)>>,
+        out: &mut Vec<Vec<(usize, Mat3A)>>,
     ) -> bool {
         let shapes = &self.blendshapes;
         out.resize(shapes.union.len(), Vec::new());
         for c in out.iter_mut() {
             c.clear();
         }
-        fn add(c: &mut Vec<(usize, Mat3)>, f: usize, m: Mat3) {
+        fn add(c: &mut Vec<(usize, Mat3A)>, f: usize, m: Mat3A) {
             match c.iter_mut().find(|(g, _)| *g == f) {
                 Some(slot) => slot.1 += m,
                 None => c.push((f, m)),
@@ -452,9 +455,9 @@ impl RigModel {
             let linear: Mat3 = body
                 .iter()
                 .fold(Mat3::ZERO, |l, &(b, x)| l + self.frames[z][b] * x);
-            let placed: Vec<(usize, Mat3)> = alleles
+            let placed: Vec<(usize, Mat3A)> = alleles
                 .iter()
-                .map(|&(a, y)| (a, linear * shapes.inverse[z][a] * y))
+                .map(|&(a, y)| (a, Mat3A::from(linear * shapes.inverse[z][a] * y)))
                 .collect();
             for &(u, w) in entries {
                 let c = &mut out[u as usize];
@@ -462,11 +465,11 @@ impl RigModel {
                     // A vertex a differing zone reaches: its body part first.
                     c.extend(
                         body.iter()
-                            .map(|&(b, x)| (b, Mat3::from_diagonal(Vec3::splat(x)))),
+                            .map(|&(b, x)| (b, Mat3A::from_diagonal(Vec3::splat(x)))),
                     );
                 }
                 for &(b, x) in body {
-                    add(c, b, Mat3::from_diagonal(Vec3::splat(-w * x)));
+                    add(c, b, Mat3A::from_diagonal(Vec3::splat(-w * x)));
                 }
                 for &(a, m) in &placed {
                     add(c, a, m * w);
