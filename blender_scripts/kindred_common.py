@@ -23,6 +23,7 @@ import json
 import os
 import struct
 import sys
+import traceback
 
 GLB_MAGIC = b"glTF"
 CHUNK_JSON = 0x4E4F534A
@@ -51,6 +52,20 @@ def script_args(argv=None, script=None):
 
 # --------------------------------------------------------------------------
 # GLB reading
+
+
+def run_script(main, name):
+    """Runs a script's `main()` as glTF-Blender-IO's scripts do: any
+    exception is printed with its traceback and exits 1 (Blender otherwise
+    exits 0 after an exception); `SystemExit` passes through."""
+    try:
+        main()
+    except SystemExit:
+        raise
+    except BaseException as e:  # noqa: BLE001
+        traceback.print_exc()
+        print(f"[{name}] ERROR: {e}", file=sys.stderr, flush=True)
+        sys.exit(1)
 
 
 def check_glb_file(path, where=""):

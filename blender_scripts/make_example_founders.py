@@ -35,7 +35,6 @@ import gzip
 import json
 import os
 import sys
-import traceback
 
 import numpy as np
 
@@ -337,17 +336,29 @@ def check_topology(paths, rigged=False):
 
 # ---------------------------------------------------------------- main
 
+def base_obj(data):
+    """The MakeHuman base mesh of an anny/data/mpfb2 folder, or an error."""
+    obj_path = os.path.join(data, "3dobjs", "base.obj")
+    if not os.path.isfile(obj_path):
+        raise RuntimeError(f"{obj_path} not found: pass the anny/data/mpfb2 folder")
+    return obj_path
+
+
+def chosen(only, table, what):
+    """The names asked for with --only (default: all of `table`), each known."""
+    names = only or list(table)
+    for n in names:
+        if n not in table:
+            raise RuntimeError(f"unknown {what} {n!r}; known: {', '.join(table)}")
+    return names
+
+
 def main():
     args = parse_args()
     data = os.path.abspath(args.data)
     out = os.path.abspath(args.out)
-    obj_path = os.path.join(data, "3dobjs", "base.obj")
-    if not os.path.isfile(obj_path):
-        raise RuntimeError(f"{obj_path} not found: pass the anny/data/mpfb2 folder")
-    names = args.only or list(FOUNDERS)
-    for n in names:
-        if n not in FOUNDERS:
-            raise RuntimeError(f"unknown founder {n!r}; known: {', '.join(FOUNDERS)}")
+    obj_path = base_obj(data)
+    names = chosen(args.only, FOUNDERS, "founder")
     os.makedirs(out, exist_ok=True)
     log(f"Blender {bpy.app.version_string}; data {data}; output {out}")
 
@@ -386,11 +397,4 @@ def main():
 
 
 if __name__ == "__main__":
-    try:
-        main()
-    except SystemExit:
-        raise
-    except BaseException as e:  # noqa: BLE001
-        traceback.print_exc()
-        print(f"[make_example_founders] ERROR: {e}", file=sys.stderr, flush=True)
-        sys.exit(1)
+    kc.run_script(main, "make_example_founders")

@@ -58,7 +58,6 @@ import argparse
 import json
 import os
 import sys
-import traceback
 
 import numpy as np
 
@@ -539,13 +538,8 @@ def main():
     data = os.path.abspath(args.data)
     out = os.path.abspath(args.out)
     fu_dir = os.path.abspath(args.faceunits or os.path.join(data, "..", "faceunits01", "targets", "faceunits"))
-    obj_path = os.path.join(data, "3dobjs", "base.obj")
-    if not os.path.isfile(obj_path):
-        raise RuntimeError(f"{obj_path} not found: pass the anny/data/mpfb2 folder")
-    names = args.only or list(RIGGED)
-    for n in names:
-        if n not in RIGGED:
-            raise RuntimeError(f"unknown rigged founder {n!r}; known: {', '.join(RIGGED)}")
+    obj_path = mef.base_obj(data)
+    names = mef.chosen(args.only, RIGGED, "rigged founder")
     os.makedirs(out, exist_ok=True)
     log(f"Blender {bpy.app.version_string}; data {data}; face units {fu_dir}; output {out}")
 
@@ -614,11 +608,4 @@ def main():
 
 
 if __name__ == "__main__":
-    try:
-        main()
-    except SystemExit:
-        raise
-    except BaseException as e:  # noqa: BLE001
-        traceback.print_exc()
-        print(f"[make_rigged_founders] ERROR: {e}", file=sys.stderr, flush=True)
-        sys.exit(1)
+    kc.run_script(main, "make_rigged_founders")

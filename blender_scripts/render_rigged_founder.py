@@ -20,7 +20,6 @@ import math
 import os
 import sys
 import tempfile
-import traceback
 
 import numpy as np
 
@@ -154,11 +153,4 @@ def main():
 
 
 if __name__ == "__main__":
-    try:
-        main()
-    except SystemExit:
-        raise
-    except BaseException as e:  # noqa: BLE001
-        traceback.print_exc()
-        print(f"[render_rigged_founder] ERROR: {e}", file=sys.stderr, flush=True)
-        sys.exit(1)
+    kc.run_script(main, "render_rigged_founder")
